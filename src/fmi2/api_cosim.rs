@@ -1,0 +1,289 @@
+//! fmi2DoStep, input/output derivatives, directional derivatives, status queries.
+
+use libc::c_int;
+
+use super::description::{Causality, Kind};
+use super::guard::{call, non_null, slice, slice_mut};
+use super::instance::{error, Failure, Instance, Outcome};
+use super::phase::{self, Phase};
+use super::slave::Slave;
+use super::types::*;
+
+/// Highest order fmi2GetRealOutputDerivatives serves (maxOutputDerivativeOrder in
+/// modelDescription/shared/cosimulation.xml).
+pub const MAX_OUTPUT_DERIVATIVE_ORDER: c_int = 2;
+
+/// Allowed mismatch between the master's communication point and the FMU's time.
+fn time_tolerance(time: f64, step: f64) -> f64 {
+    (1e-9 * time.abs().max(1.0)).min(0.5 * step)
+}
+
+/// # Safety
+/// `c` as for every FMI function.
+pub unsafe fn do_step<S: Slave>(
+    c: fmi2Component,
+    current_communication_point: f64,
+    step_size: f64,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> Status {
+    call::<S>(c, "fmi2DoStep", |inst| {
+        inst.require("fmi2DoStep", phase::STEP_COMPLETE)?;
+        check_step(inst, current_communication_point, step_size)?;
+        let slave = inst.slave.as_mut().expect("configured at initialization");
+        let inputs = super::slave::Inputs {
+            description: S::description(),
+            values: &inst.values,
+            derivatives: &inst.derivatives,
+            rate_of: S::rate_inputs(),
+        };
+        if let Err(reason) = slave.step(step_size, &inputs) {
+            inst.phase = Phase::StepFailed;
+            inst.last_step_status = Status::Discard;
+            let t = current_communication_point;
+            let message =
+                format!("fmi2DoStep: step from t = {t} by {step_size} discarded: {reason}");
+            inst.log
+                .message(Status::Discard, "logStatusDiscard", &message);
+            return Ok(Status::Discard);
+        }
+        inst.advance_inputs(step_size);
+        inst.time = current_communication_point + step_size;
+        inst.last_step_status = Status::Ok;
+        Ok(Status::Ok)
+    })
+}
+
+fn check_step<S: Slave>(inst: &Instance<S>, t: f64, h: f64) -> Outcome<()> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(error(format!(
+            "communicationStepSize {h} must be positive and finite"
+        )));
+    }
+    if !t.is_finite() || (t - inst.time).abs() > time_tolerance(inst.time, h) {
+        return Err(error(format!(
+            "currentCommunicationPoint {t} does not match the FMU's time {}",
+            inst.time
+        )));
+    }
+    if let Some(stop) = inst.experiment.stop_time {
+        if t + h > stop + time_tolerance(stop, h) {
+            return Err(error(format!(
+                "step to {} goes past stopTime {stop}",
+                t + h
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// # Safety
+/// `c` as for every FMI function.
+pub unsafe fn cancel_step<S: Slave>(c: fmi2Component) -> Status {
+    call::<S>(c, "fmi2CancelStep", |_| {
+        Err(error(
+            "no asynchronous step is in progress (canRunAsynchronuously is false)",
+        ))
+    })
+}
+
+/// # Safety
+/// As for fmi2SetRealInputDerivatives.
+pub unsafe fn set_real_input_derivatives<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> Status {
+    call::<S>(c, "fmi2SetRealInputDerivatives", |inst| {
+        inst.require("fmi2SetRealInputDerivatives", phase::SETTABLE)?;
+        let (vrs, orders) = (slice(vr, n, "vr")?, slice(order, n, "order")?);
+        let values = slice(value, n, "value")?;
+        let mut ignored = false;
+        for i in 0..n {
+            continuous_input(inst, vrs[i])?;
+            if orders[i] < 1 || !values[i].is_finite() {
+                let (o, v) = (orders[i], values[i]);
+                return Err(error(format!(
+                    "order {o} / value {v} invalid for input {}",
+                    vrs[i]
+                )));
+            }
+            ignored |= orders[i] > 1;
+        }
+        for i in (0..n).filter(|i| orders[*i] == 1) {
+            let slot = continuous_input(inst, vrs[i])?;
+            inst.derivatives[slot] = Some(values[i]);
+        }
+        if ignored {
+            return Err(Failure {
+                status: Status::Warning,
+                message: "derivatives of order > 1 are ignored: inputs are lines over a step"
+                    .into(),
+            });
+        }
+        Ok(Status::Ok)
+    })
+}
+
+fn continuous_input<S: Slave>(inst: &Instance<S>, vr: u32) -> Outcome<usize> {
+    let (slot, v) = inst.variable(vr, Kind::Real)?;
+    if v.causality != Causality::Input {
+        return Err(error(format!("{} is not an input", v.name)));
+    }
+    Ok(slot)
+}
+
+/// # Safety
+/// As for fmi2GetRealOutputDerivatives.
+pub unsafe fn get_real_output_derivatives<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> Status {
+    call::<S>(c, "fmi2GetRealOutputDerivatives", |inst| {
+        inst.require("fmi2GetRealOutputDerivatives", phase::AFTER_INIT)?;
+        let (vrs, orders) = (slice(vr, n, "vr")?, slice(order, n, "order")?);
+        let out = slice_mut(value, n, "value")?;
+        inst.ensure_configured()?;
+        for i in 0..n {
+            let (_, v) = inst.variable(vrs[i], Kind::Real)?;
+            if v.causality != Causality::Output {
+                return Err(error(format!("{} is not an output", v.name)));
+            }
+            if !(1..=MAX_OUTPUT_DERIVATIVE_ORDER).contains(&orders[i]) {
+                let o = orders[i];
+                return Err(error(format!(
+                    "order {o} outside 1..={MAX_OUTPUT_DERIVATIVE_ORDER} for {}",
+                    v.name
+                )));
+            }
+            let slave = inst.slave.as_ref().expect("configured");
+            out[i] = slave
+                .output_derivative(vrs[i], orders[i] as u32, &inst.inputs())
+                .ok_or_else(|| error(format!("no derivative for {}", v.name)))?;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetDirectionalDerivative.
+pub unsafe fn get_directional_derivative<S: Slave>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> Status {
+    call::<S>(c, "fmi2GetDirectionalDerivative", |inst| {
+        inst.require("fmi2GetDirectionalDerivative", phase::READABLE)?;
+        let unknowns = slice(unknown, n_unknown, "vUnknown_ref")?;
+        let knowns = slice(known, n_known, "vKnown_ref")?;
+        let seeds = slice(dv_known, n_known, "dvKnown")?;
+        let out = slice_mut(dv_unknown, n_unknown, "dvUnknown")?;
+        if let Some(bad) = seeds.iter().find(|s| !s.is_finite()) {
+            return Err(error(format!("seed {bad} is not finite")));
+        }
+        for vr in knowns {
+            continuous_input(inst, *vr)?;
+        }
+        inst.ensure_configured()?;
+        for (vr, out) in unknowns.iter().zip(out.iter_mut()) {
+            let (_, v) = inst.variable(*vr, Kind::Real)?;
+            let slave = inst.slave.as_ref().expect("configured");
+            let inputs = inst.inputs();
+            let mut sum = 0.0;
+            for (k, seed) in knowns.iter().zip(seeds) {
+                let partial = slave
+                    .partial_derivative(*vr, *k, &inputs)
+                    .ok_or_else(|| error(format!("{} is not an output of the inputs", v.name)))?;
+                sum += partial * seed;
+            }
+            *out = sum;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetStatus.
+pub unsafe fn get_status<S: Slave>(c: fmi2Component, kind: c_int, value: *mut c_int) -> Status {
+    call::<S>(c, "fmi2GetStatus", |inst| {
+        inst.require("fmi2GetStatus", phase::STATUS)?;
+        let value = non_null(value, "value")?;
+        if kind != FMI2_DO_STEP_STATUS {
+            return Ok(Status::Discard);
+        }
+        *value = inst.last_step_status as c_int;
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetRealStatus.
+pub unsafe fn get_real_status<S: Slave>(c: fmi2Component, kind: c_int, value: *mut f64) -> Status {
+    call::<S>(c, "fmi2GetRealStatus", |inst| {
+        inst.require("fmi2GetRealStatus", phase::STATUS)?;
+        let value = non_null(value, "value")?;
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return Ok(Status::Discard);
+        }
+        *value = inst.time;
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetIntegerStatus.
+pub unsafe fn get_integer_status<S: Slave>(
+    c: fmi2Component,
+    _kind: c_int,
+    value: *mut fmi2Integer,
+) -> Status {
+    call::<S>(c, "fmi2GetIntegerStatus", |inst| {
+        inst.require("fmi2GetIntegerStatus", phase::STATUS)?;
+        non_null(value, "value")?;
+        Ok(Status::Discard)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetBooleanStatus.
+pub unsafe fn get_boolean_status<S: Slave>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> Status {
+    call::<S>(c, "fmi2GetBooleanStatus", |inst| {
+        inst.require("fmi2GetBooleanStatus", phase::STATUS)?;
+        let value = non_null(value, "value")?;
+        if kind != FMI2_TERMINATED {
+            return Ok(Status::Discard);
+        }
+        *value = FMI2_FALSE;
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// As for fmi2GetStringStatus.
+pub unsafe fn get_string_status<S: Slave>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2String,
+) -> Status {
+    call::<S>(c, "fmi2GetStringStatus", |inst| {
+        inst.require("fmi2GetStringStatus", phase::STATUS)?;
+        let value = non_null(value, "value")?;
+        if kind != FMI2_PENDING_STATUS {
+            return Ok(Status::Discard);
+        }
+        *value = c"".as_ptr();
+        Ok(Status::Discard)
+    })
+}

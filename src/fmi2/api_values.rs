@@ -1,0 +1,196 @@
+//! fmi2Get/Set Real, Integer, Boolean, String.
+
+use super::description::Kind;
+use super::guard::{call, slice, slice_mut};
+use super::instance::{error, Instance, Outcome};
+use super::phase;
+use super::slave::Slave;
+use super::types::*;
+
+/// Reads variables of `kind` into `out`, converted by `convert`.
+unsafe fn get<S: Slave, T>(
+    c: fmi2Component,
+    function: &str,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    out: *mut T,
+    convert: fn(f64) -> T,
+) -> Status {
+    call::<S>(c, function, |inst| {
+        inst.require(function, phase::READABLE)?;
+        let vrs = slice(vr, n, "vr")?;
+        let out = slice_mut(out, n, "value")?;
+        for (vr, out) in vrs.iter().zip(out.iter_mut()) {
+            let (slot, _) = inst.variable(*vr, kind)?;
+            *out = convert(inst.read(slot)?);
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// Checks every value first, then writes them all: a refused call changes nothing.
+unsafe fn set<S: Slave, T: Copy>(
+    c: fmi2Component,
+    function: &str,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const T,
+    convert: fn(T) -> f64,
+) -> Status {
+    call::<S>(c, function, |inst| {
+        inst.require(function, phase::SETTABLE)?;
+        let vrs = slice(vr, n, "vr")?;
+        let values = slice(values, n, "value")?;
+        check_writes(inst, kind, vrs, values, convert)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let (slot, _) = inst.variable(*vr, kind)?;
+            inst.write(slot, convert(*value));
+        }
+        Ok(Status::Ok)
+    })
+}
+
+fn check_writes<S: Slave, T: Copy>(
+    inst: &Instance<S>,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+    convert: fn(T) -> f64,
+) -> Outcome<()> {
+    for (vr, value) in vrs.iter().zip(values) {
+        let (slot, _) = inst.variable(*vr, kind)?;
+        inst.check_write(slot, convert(*value))?;
+    }
+    Ok(())
+}
+
+fn to_integer(v: f64) -> fmi2Integer {
+    v as fmi2Integer
+}
+
+fn to_boolean(v: f64) -> fmi2Boolean {
+    if v != 0.0 {
+        FMI2_TRUE
+    } else {
+        FMI2_FALSE
+    }
+}
+
+/// # Safety
+/// As for fmi2GetReal.
+pub unsafe fn get_real<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> Status {
+    get::<S, f64>(c, "fmi2GetReal", Kind::Real, vr, n, value, |v| v)
+}
+
+/// # Safety
+/// As for fmi2GetInteger.
+pub unsafe fn get_integer<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> Status {
+    get::<S, fmi2Integer>(c, "fmi2GetInteger", Kind::Integer, vr, n, value, to_integer)
+}
+
+/// # Safety
+/// As for fmi2GetBoolean.
+pub unsafe fn get_boolean<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> Status {
+    get::<S, fmi2Boolean>(c, "fmi2GetBoolean", Kind::Boolean, vr, n, value, to_boolean)
+}
+
+/// # Safety
+/// As for fmi2SetReal.
+pub unsafe fn set_real<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> Status {
+    set::<S, f64>(c, "fmi2SetReal", Kind::Real, vr, n, value, |v| v)
+}
+
+/// # Safety
+/// As for fmi2SetInteger.
+pub unsafe fn set_integer<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> Status {
+    set::<S, fmi2Integer>(c, "fmi2SetInteger", Kind::Integer, vr, n, value, f64::from)
+}
+
+/// # Safety
+/// As for fmi2SetBoolean.
+pub unsafe fn set_boolean<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> Status {
+    set::<S, fmi2Boolean>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, value, |b| {
+        if b != FMI2_FALSE {
+            1.0
+        } else {
+            0.0
+        }
+    })
+}
+
+/// These models have no String variables: any value reference is unknown.
+unsafe fn no_strings<S: Slave>(
+    c: fmi2Component,
+    function: &str,
+    allowed: phase::Phases,
+    vr: *const fmi2ValueReference,
+    n: usize,
+) -> Status {
+    call::<S>(c, function, |inst| {
+        inst.require(function, allowed)?;
+        match slice(vr, n, "vr")?.first() {
+            Some(vr) => Err(error(format!("unknown String value reference {vr}"))),
+            None => Ok(Status::Ok),
+        }
+    })
+}
+
+/// # Safety
+/// As for fmi2GetString.
+pub unsafe fn get_string<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> Status {
+    if n > 0 && value.is_null() {
+        return call::<S>(c, "fmi2GetString", |_| Err(error("value is NULL")));
+    }
+    no_strings::<S>(c, "fmi2GetString", phase::READABLE, vr, n)
+}
+
+/// # Safety
+/// As for fmi2SetString.
+pub unsafe fn set_string<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> Status {
+    if n > 0 && value.is_null() {
+        return call::<S>(c, "fmi2SetString", |_| Err(error("value is NULL")));
+    }
+    no_strings::<S>(c, "fmi2SetString", phase::SETTABLE, vr, n)
+}

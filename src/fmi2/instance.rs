@@ -1,0 +1,249 @@
+//! One FMU instance: variable values, the state machine, the configured slave.
+//! Every method that serves an FMI function checks the phase and its arguments first.
+
+use std::collections::HashSet;
+
+use super::description::{Causality, Kind, ModelDescription, Variable};
+use super::logger::Log;
+use super::phase::{Phase, Phases};
+use super::slave::{Inputs, Slave, Values};
+use super::types::Status;
+
+/// A refused call: the status to return and the message for the master's logger.
+#[derive(Debug)]
+pub struct Failure {
+    pub status: Status,
+    pub message: String,
+}
+
+pub fn error(message: impl Into<String>) -> Failure {
+    Failure {
+        status: Status::Error,
+        message: message.into(),
+    }
+}
+
+pub type Outcome<T = Status> = Result<T, Failure>;
+
+/// Marks live instances so that a stale or foreign pointer is refused rather than used.
+pub const MAGIC: u64 = 0x5249_4445_434f_4d46; // "RIDECOMF"
+
+/// Experiment set-up from fmi2SetupExperiment.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
+pub struct Experiment {
+    pub defined: bool,
+    pub tolerance: Option<f64>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+pub struct Instance<S: Slave> {
+    pub magic: u64,
+    pub log: Log,
+    pub phase: Phase,
+    pub experiment: Experiment,
+    pub time: f64,
+    pub last_step_status: Status,
+    /// Values by slot: parameters, inputs, start values, calculated parameters.
+    pub values: Vec<f64>,
+    /// Input derivatives set by fmi2SetRealInputDerivatives, by slot.
+    pub derivatives: Vec<Option<f64>>,
+    /// The model, configured from `values`; `None` until needed or after a parameter change.
+    pub slave: Option<S>,
+    /// FMU states handed out to the master and not freed yet.
+    pub snapshots: HashSet<usize>,
+    /// Continuous inputs (slot) and the slot of their rate input, if any.
+    lines: Vec<(usize, Option<usize>)>,
+}
+
+/// Slots of the continuous Real inputs and of the inputs that are their rates.
+fn input_lines<S: Slave>() -> Vec<(usize, Option<usize>)> {
+    let description = S::description();
+    let rate_slot = |vr: u32| {
+        S::rate_inputs()
+            .iter()
+            .find(|(v, _)| *v == vr)
+            .and_then(|(_, r)| description.slot(*r))
+    };
+    description
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input && v.kind == Kind::Real)
+        .map(|(slot, v)| (slot, rate_slot(v.value_reference)))
+        .collect()
+}
+
+impl<S: Slave> Instance<S> {
+    pub fn new(log: Log) -> Self {
+        let description = S::description();
+        Instance {
+            magic: MAGIC,
+            log,
+            phase: Phase::Instantiated,
+            experiment: Experiment::default(),
+            time: 0.0,
+            last_step_status: Status::Ok,
+            values: description.start_values(),
+            derivatives: vec![None; description.variables.len()],
+            slave: None,
+            snapshots: HashSet::new(),
+            lines: input_lines::<S>(),
+        }
+    }
+
+    pub fn description(&self) -> &'static ModelDescription {
+        S::description()
+    }
+
+    /// Refuses the call unless the instance is in one of `allowed`.
+    pub fn require(&self, function: &str, allowed: Phases) -> Outcome<()> {
+        if self.phase.is_in(allowed) {
+            Ok(())
+        } else {
+            Err(error(format!(
+                "{function} is not allowed in state {}",
+                self.phase.name()
+            )))
+        }
+    }
+
+    pub fn inputs(&self) -> Inputs<'_> {
+        Inputs {
+            description: S::description(),
+            values: &self.values,
+            derivatives: &self.derivatives,
+            rate_of: S::rate_inputs(),
+        }
+    }
+
+    /// The variable `vr` if it exists and is of `kind`.
+    pub fn variable(&self, vr: u32, kind: Kind) -> Outcome<(usize, &'static Variable)> {
+        let description = S::description();
+        let slot = description
+            .slot(vr)
+            .ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        let variable = &description.variables[slot];
+        if variable.kind != kind {
+            return Err(error(format!(
+                "variable {} (value reference {vr}) is {:?}, not {kind:?}",
+                variable.name, variable.kind
+            )));
+        }
+        Ok((slot, variable))
+    }
+
+    /// Builds the slave from the current values if it is missing.
+    pub fn ensure_configured(&mut self) -> Outcome<&mut S> {
+        if self.slave.is_none() {
+            let values = Values {
+                description: S::description(),
+                values: &self.values,
+            };
+            let slave = S::configure(&values, self.experiment.tolerance)
+                .map_err(|m| error(format!("invalid parameters: {m}")))?;
+            for (vr, value) in slave.calculated_parameters() {
+                if let Some(slot) = S::description().slot(vr) {
+                    self.values[slot] = value;
+                }
+            }
+            self.slave = Some(slave);
+        }
+        Ok(self.slave.as_mut().expect("configured above"))
+    }
+
+    /// Current value of the variable in `slot`.
+    pub fn read(&mut self, slot: usize) -> Outcome<f64> {
+        let variable = &S::description().variables[slot];
+        let computed = matches!(
+            variable.causality,
+            Causality::Output | Causality::Local | Causality::CalculatedParameter
+        );
+        if !computed {
+            return Ok(self.values[slot]);
+        }
+        self.ensure_configured()?;
+        if variable.causality == Causality::CalculatedParameter {
+            return Ok(self.values[slot]);
+        }
+        let slave = self.slave.as_ref().expect("configured");
+        slave
+            .evaluate(variable.value_reference, &self.inputs())
+            .ok_or_else(|| error(format!("{} cannot be evaluated", variable.name)))
+    }
+
+    /// Checks that `value` may be written to the variable in `slot` now.
+    pub fn check_write(&self, slot: usize, value: f64) -> Outcome<()> {
+        let v = &S::description().variables[slot];
+        let allowed = match self.phase {
+            Phase::Instantiated | Phase::InitializationMode => v.settable_before_init(),
+            Phase::StepComplete => v.settable_after_init(),
+            _ => false,
+        };
+        if !allowed {
+            return Err(error(format!(
+                "variable {} ({:?}, {:?}) cannot be set in state {}",
+                v.name,
+                v.causality,
+                v.variability,
+                self.phase.name()
+            )));
+        }
+        if !value.is_finite() {
+            return Err(error(format!("value {value} for {} is not finite", v.name)));
+        }
+        if v.min.is_some_and(|lo| value < lo) || v.max.is_some_and(|hi| value > hi) {
+            return Err(error(format!(
+                "value {value} for {} is outside [{}, {}]",
+                v.name,
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY)
+            )));
+        }
+        Ok(())
+    }
+
+    /// Writes checked values; a parameter or start value invalidates the configured slave.
+    pub fn write(&mut self, slot: usize, value: f64) {
+        let v = &S::description().variables[slot];
+        self.values[slot] = value;
+        if v.causality == Causality::Input {
+            self.derivatives[slot] = None;
+        } else if self.phase == Phase::StepComplete {
+            self.retune();
+        } else {
+            self.slave = None;
+        }
+    }
+
+    /// A tunable parameter changed during the simulation: rebuild, keeping the dynamic state.
+    fn retune(&mut self) {
+        let state = self.slave.as_ref().map(S::save_state);
+        self.slave = None;
+        if let (Ok(slave), Some(state)) = (self.ensure_configured(), state) {
+            // The dimension cannot change for a tunable parameter, so this restores.
+            let _ = slave.restore_state(&state);
+        }
+    }
+
+    /// Inputs move along their lines during a step.
+    pub fn advance_inputs(&mut self, dt: f64) {
+        for &(slot, rate) in &self.lines {
+            let slope =
+                self.derivatives[slot].unwrap_or_else(|| rate.map_or(0.0, |r| self.values[r]));
+            self.values[slot] += slope * dt;
+        }
+    }
+
+    /// Back to the state just after fmi2Instantiate.
+    pub fn reset(&mut self) {
+        let description = S::description();
+        self.phase = Phase::Instantiated;
+        self.experiment = Experiment::default();
+        self.time = 0.0;
+        self.last_step_status = Status::Ok;
+        self.values = description.start_values();
+        self.derivatives = vec![None; description.variables.len()];
+        self.slave = None;
+    }
+}

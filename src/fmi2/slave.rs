@@ -1,0 +1,102 @@
+//! What the generic FMI 2.0 layer asks of a model. Implemented once per model family by the
+//! adapters in `src/fmus`; the layer itself knows no model.
+
+use super::description::ModelDescription;
+
+/// Variable values by value reference, as the layer holds them (parameters, inputs, starts).
+pub struct Values<'a> {
+    pub(crate) description: &'static ModelDescription,
+    pub(crate) values: &'a [f64],
+}
+
+impl Values<'_> {
+    /// Current value of variable `vr` (Integer and Boolean as f64). Panics on an unknown `vr`,
+    /// which is a bug in the model binding, never a master's input.
+    pub fn get(&self, vr: u32) -> f64 {
+        let slot = self
+            .description
+            .slot(vr)
+            .unwrap_or_else(|| panic!("value reference {vr} is not in the model description"));
+        self.values[slot]
+    }
+}
+
+/// The continuous inputs over the coming step: each is a line value + slope * (tau - t).
+pub struct Inputs<'a> {
+    pub(crate) description: &'static ModelDescription,
+    pub(crate) values: &'a [f64],
+    pub(crate) derivatives: &'a [Option<f64>],
+    pub(crate) rate_of: &'static [(u32, u32)],
+}
+
+impl Inputs<'_> {
+    fn slot(&self, vr: u32) -> usize {
+        self.description
+            .slot(vr)
+            .unwrap_or_else(|| panic!("value reference {vr} is not in the model description"))
+    }
+
+    /// Value of input `vr` at the start of the step.
+    pub fn value(&self, vr: u32) -> f64 {
+        self.values[self.slot(vr)]
+    }
+
+    /// The input rate that stands for the slope of `vr` when the master set no derivative.
+    fn rate_input(&self, vr: u32) -> Option<u32> {
+        self.rate_of.iter().find(|(v, _)| *v == vr).map(|(_, r)| *r)
+    }
+
+    /// Slope of input `vr` over the step: the derivative the master set with
+    /// fmi2SetRealInputDerivatives, else the value of its rate input, else 0.
+    pub fn slope(&self, vr: u32) -> f64 {
+        match self.derivatives[self.slot(vr)] {
+            Some(d) => d,
+            None => self.rate_input(vr).map_or(0.0, |r| self.value(r)),
+        }
+    }
+
+    /// d slope(value_vr) / d input(known_vr): 1 when `known_vr` is the rate input that
+    /// currently defines the slope of `value_vr`, else 0.
+    pub fn slope_sensitivity(&self, value_vr: u32, known_vr: u32) -> f64 {
+        let uses_rate = self.derivatives[self.slot(value_vr)].is_none();
+        if uses_rate && self.rate_input(value_vr) == Some(known_vr) {
+            1.0
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A co-simulation slave: plain model plus the bookkeeping the FMI layer cannot do generically.
+pub trait Slave: Sized + 'static {
+    /// The generated description of this model's variables.
+    fn description() -> &'static ModelDescription;
+
+    /// Pairs (input, input that is its rate): `road.h` and `road.h_dot`, say.
+    fn rate_inputs() -> &'static [(u32, u32)];
+
+    /// Builds the model from the current variable values (parameters and state start values).
+    /// The message names the offending parameter when the values are not physical.
+    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String>;
+
+    /// Values of the calculated parameters, as (value reference, value).
+    fn calculated_parameters(&self) -> Vec<(u32, f64)>;
+
+    /// Value of output or local `vr` at the current time. `None` if `vr` is not one.
+    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64>;
+
+    /// Advances by `dt` with the inputs given as lines over the step.
+    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String>;
+
+    /// `order`-th time derivative of output `vr` at the current time.
+    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64>;
+
+    /// Partial derivative of output `unknown` with respect to input `known`, at the current time.
+    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64>;
+
+    /// The dynamic state (everything `step` changes), for FMU states.
+    fn save_state(&self) -> Vec<f64>;
+
+    /// Restores a state from `save_state` of a slave configured with the same values.
+    fn restore_state(&mut self, state: &[f64]) -> Result<(), String>;
+}

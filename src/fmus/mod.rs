@@ -1,0 +1,10 @@
+//! Per-model bindings between the physics (`models`) and the generic FMI layer (`fmi2`): which
+//! variable is which parameter, state or observation. One small file per FMU.
+
+pub mod linear_slave;
+pub mod quarter_car_2dof;
+
+pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
+
+/// The slave types exported by the cdylib crates in `fmus/`.
+pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;

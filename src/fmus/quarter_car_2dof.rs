@@ -1,0 +1,61 @@
+//! QuarterCar2DOF: Eq. 26.22 with the kinematics of Eqs. 26.54-26.65 (modelDescription/QuarterCar2DOF.xml).
+
+use super::linear_slave::{LinearBinding, LinearSetup};
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::Values;
+use crate::generated::QuarterCar2DOF::{vr, DESCRIPTION};
+use crate::models::checks::hz;
+use crate::models::quarter_car::{QuarterCar2Dof, SuspensionKinematics};
+
+pub struct QuarterCar2DofFmu;
+
+impl LinearBinding for QuarterCar2DofFmu {
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &[(vr::ROAD_H, vr::ROAD_H_DOT)]
+    }
+
+    fn build(v: &Values) -> Result<LinearSetup, String> {
+        let car = QuarterCar2Dof {
+            sprung_mass: v.get(vr::SPRUNG_MASS),
+            unsprung_mass: v.get(vr::UNSPRUNG_MASS),
+            spring_stiffness: v.get(vr::SPRING_STIFFNESS),
+            damping_coefficient: v.get(vr::DAMPING_COEFFICIENT),
+            tire_stiffness: v.get(vr::TIRE_STIFFNESS),
+            tire_damping: v.get(vr::TIRE_DAMPING),
+            kinematics: SuspensionKinematics {
+                beta: v.get(vr::KINEMATICS_BETA),
+                gamma: v.get(vr::KINEMATICS_GAMMA),
+                delta: v.get(vr::KINEMATICS_DELTA),
+            },
+        };
+        car.validate()?;
+        let system = car.system();
+        let (omegas, _) = system.undamped_modes();
+        Ok(LinearSetup::new(system)
+            .state(0, vr::BODY_Z, vr::BODY_V, v)
+            .state(1, vr::WHEEL_Z, vr::WHEEL_V, v)
+            .output(vr::BODY_A, car.body_acceleration())
+            .output(vr::WHEEL_A, car.wheel_acceleration())
+            .output(vr::SUSPENSION_DEFLECTION, car.suspension_deflection())
+            .output(
+                vr::SUSPENSION_DEFLECTION_RATE,
+                car.suspension_deflection_rate(),
+            )
+            .output(vr::SUSPENSION_SPRING_FORCE, car.spring_force())
+            .output(vr::SUSPENSION_DAMPER_FORCE, car.damper_force())
+            .output(vr::TIRE_DEFLECTION, car.tire_deflection())
+            .output(vr::TIRE_FORCE, car.tire_force())
+            .calculated(vr::NATURAL_FREQUENCY_1, hz(omegas[0]))
+            .calculated(vr::NATURAL_FREQUENCY_2, hz(omegas[1]))
+            .calculated(vr::DAMPING_RATIO, car.damping_ratio())
+            .calculated(vr::OPTIMUM_DAMPING, car.optimum_damping())
+            .calculated(
+                vr::DAMPING_TO_OPTIMUM_RATIO,
+                car.damping_coefficient / car.optimum_damping(),
+            ))
+    }
+}

@@ -1,0 +1,9 @@
+//! Linear models: second-order form, outputs, exact stepping.
+
+pub mod exact_step;
+pub mod observation;
+pub mod second_order;
+
+pub use exact_step::ExactStepper;
+pub use observation::{augmented_matrix, Observation, OutputRow};
+pub use second_order::{SecondOrderSystem, StateSpace};

@@ -1,0 +1,146 @@
+//! Outputs of a linear model: linear combinations of displacements, velocities, accelerations
+//! and road inputs, written in the chapter's physical terms and turned into rows of the
+//! first-order output equation y = C_x x + D_h h + D_r r.
+
+use nalgebra::{DMatrix, DVector};
+type Complex64 = nalgebra::Complex<f64>;
+
+use super::second_order::{SecondOrderSystem, StateSpace};
+
+/// y = q . a + q' . b + q'' . c + h . d + h' . e
+#[derive(Clone, Debug)]
+pub struct Observation {
+    pub q: DVector<f64>,
+    pub qdot: DVector<f64>,
+    pub qddot: DVector<f64>,
+    pub h: DVector<f64>,
+    pub hdot: DVector<f64>,
+}
+
+impl Observation {
+    /// The zero observation for `dofs` coordinates and `inputs` road inputs.
+    pub fn zero(dofs: usize, inputs: usize) -> Self {
+        Observation {
+            q: DVector::zeros(dofs),
+            qdot: DVector::zeros(dofs),
+            qddot: DVector::zeros(dofs),
+            h: DVector::zeros(inputs),
+            hdot: DVector::zeros(inputs),
+        }
+    }
+
+    /// Adds `w` times displacement q_i.
+    pub fn q(mut self, i: usize, w: f64) -> Self {
+        self.q[i] += w;
+        self
+    }
+
+    /// Adds `w` times velocity q'_i.
+    pub fn qd(mut self, i: usize, w: f64) -> Self {
+        self.qdot[i] += w;
+        self
+    }
+
+    /// Adds `w` times acceleration q''_i.
+    pub fn qdd(mut self, i: usize, w: f64) -> Self {
+        self.qddot[i] += w;
+        self
+    }
+
+    /// Adds `w` times road height h_j.
+    pub fn h(mut self, j: usize, w: f64) -> Self {
+        self.h[j] += w;
+        self
+    }
+
+    /// Adds `w` times road velocity h'_j.
+    pub fn hd(mut self, j: usize, w: f64) -> Self {
+        self.hdot[j] += w;
+        self
+    }
+}
+
+/// One row of y = C_x x + D_h h + D_r r, x = [q; p] (see `second_order`).
+#[derive(Clone, Debug)]
+pub struct OutputRow {
+    pub x: DVector<f64>,
+    pub h: DVector<f64>,
+    pub r: DVector<f64>,
+}
+
+impl OutputRow {
+    pub fn new(system: &SecondOrderSystem, space: &StateSpace, o: &Observation) -> Self {
+        let n = system.dofs();
+        let mut row = OutputRow {
+            x: DVector::zeros(2 * n),
+            h: o.h.clone(),
+            r: o.hdot.clone(),
+        };
+        row.x.rows_mut(0, n).zip_apply(&o.q, |a, b| *a += b);
+        row.add_velocity(system, space, &o.qdot);
+        // q'' = M^-1 (F_h h + F_hdot r - C q' - K q)
+        let g = space.mass_inverse.transpose() * &o.qddot;
+        row.x
+            .rows_mut(0, n)
+            .zip_apply(&(-system.stiffness.transpose() * &g), |a, b| *a += b);
+        row.add_velocity(system, space, &(-system.damping.transpose() * &g));
+        row.h += system.input_stiffness.transpose() * &g;
+        row.r += system.input_damping.transpose() * &g;
+        row
+    }
+
+    /// Adds b . q' with q' = M^-1 (p + F_hdot h).
+    fn add_velocity(&mut self, system: &SecondOrderSystem, space: &StateSpace, b: &DVector<f64>) {
+        let n = system.dofs();
+        let w = space.mass_inverse.transpose() * b;
+        self.x.rows_mut(n, n).zip_apply(&w, |a, b| *a += b);
+        self.h += system.input_damping.transpose() * &w;
+    }
+
+    /// y for state x and inputs (h, r).
+    pub fn value(&self, x: &DVector<f64>, h: &[f64], r: &[f64]) -> f64 {
+        let inputs: f64 = (0..h.len())
+            .map(|j| self.h[j] * h[j] + self.r[j] * r[j])
+            .sum();
+        self.x.dot(x) + inputs
+    }
+
+    /// The row as one vector over z = [x; h; r].
+    pub fn augmented(&self) -> DVector<f64> {
+        let (nx, m) = (self.x.len(), self.h.len());
+        let mut w = DVector::zeros(nx + 2 * m);
+        w.rows_mut(0, nx).copy_from(&self.x);
+        w.rows_mut(nx, m).copy_from(&self.h);
+        w.rows_mut(nx + m, m).copy_from(&self.r);
+        w
+    }
+
+    /// Steady-state complex amplitude of y for a unit harmonic road height e^{iwt} at input `j`
+    /// (all other inputs zero): y = C_x (iw - A)^-1 B e_j + D_h e_j + iw D_r e_j.
+    pub fn frequency_response(&self, space: &StateSpace, j: usize, omega: f64) -> Complex64 {
+        let nx = space.a.nrows();
+        let iw = Complex64::new(0.0, omega);
+        let lhs = DMatrix::<Complex64>::from_fn(nx, nx, |r, c| {
+            let diagonal = if r == c { iw } else { Complex64::new(0.0, 0.0) };
+            diagonal - Complex64::new(space.a[(r, c)], 0.0)
+        });
+        let rhs = DVector::<Complex64>::from_fn(nx, |r, _| Complex64::new(space.b[(r, j)], 0.0));
+        let x = lhs
+            .lu()
+            .solve(&rhs)
+            .expect("no undamped resonance at this frequency");
+        let cx: Complex64 = (0..nx).map(|k| x[k] * self.x[k]).sum();
+        cx + self.h[j] + iw * self.r[j]
+    }
+}
+
+/// The augmented matrix [A B 0; 0 0 I; 0 0 0] of z = [x; h; r] (exact-step.md).
+pub fn augmented_matrix(space: &StateSpace) -> DMatrix<f64> {
+    let (nx, m) = (space.a.nrows(), space.b.ncols());
+    let mut aug = DMatrix::zeros(nx + 2 * m, nx + 2 * m);
+    aug.view_mut((0, 0), (nx, nx)).copy_from(&space.a);
+    aug.view_mut((0, nx), (nx, m)).copy_from(&space.b);
+    aug.view_mut((nx, nx + m), (m, m))
+        .copy_from(&DMatrix::identity(m, m));
+    aug
+}

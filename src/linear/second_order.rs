@@ -1,0 +1,140 @@
+//! Linear second-order models M q'' + C q' + K q = F_h h + F_hdot h' (exact-step.md) and their
+//! first-order form.
+//!
+//! The first-order state is x = [q; p] with p = M q' - F_hdot h. The road velocity then drops out
+//! of the state equation:
+//!
+//!   q' = M^-1 (p + F_hdot h)
+//!   p' = -K q - C q' + F_h h
+//!
+//! so x' = A x + B h with the road height alone as input. A road that jumps (a master that
+//! connects only the height, holding it over each step) moves q' by M^-1 F_hdot dh, exactly the
+//! impulse the damper would transmit, and p stays continuous; a continuous road gives the usual
+//! solution. Velocities and accelerations are outputs y = C_x x + D_h h + D_r r, with r = h'.
+
+use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
+
+/// M q'' + C q' + K q = F_h h + F_hdot h' for n coordinates and m road inputs.
+#[derive(Clone, Debug)]
+pub struct SecondOrderSystem {
+    /// M (n x n), symmetric positive definite.
+    pub mass: DMatrix<f64>,
+    /// C (n x n).
+    pub damping: DMatrix<f64>,
+    /// K (n x n).
+    pub stiffness: DMatrix<f64>,
+    /// F_h (n x m): generalized force per unit road height at each input.
+    pub input_stiffness: DMatrix<f64>,
+    /// F_hdot (n x m): generalized force per unit road velocity at each input.
+    pub input_damping: DMatrix<f64>,
+}
+
+/// x' = A x + B h, with the matrices that map the state back to velocities.
+#[derive(Clone, Debug)]
+pub struct StateSpace {
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    /// M^-1
+    pub mass_inverse: DMatrix<f64>,
+}
+
+impl SecondOrderSystem {
+    pub fn dofs(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    pub fn inputs(&self) -> usize {
+        self.input_stiffness.ncols()
+    }
+
+    /// Checks dimensions, finiteness and that M is symmetric positive definite.
+    pub fn validate(&self) -> Result<(), String> {
+        let n = self.dofs();
+        let m = self.inputs();
+        let square = [&self.mass, &self.damping, &self.stiffness];
+        if square.iter().any(|a| a.shape() != (n, n)) || self.input_damping.shape() != (n, m) {
+            return Err("matrix dimensions do not agree".into());
+        }
+        let all = square
+            .into_iter()
+            .chain([&self.input_stiffness, &self.input_damping]);
+        if all.flat_map(|a| a.iter()).any(|v| !v.is_finite()) {
+            return Err("a parameter is not finite".into());
+        }
+        let asymmetry = (&self.mass - self.mass.transpose()).amax();
+        if asymmetry > 1e-12 * self.mass.amax() || Cholesky::new(self.mass.clone()).is_none() {
+            return Err("the mass matrix is not symmetric positive definite".into());
+        }
+        Ok(())
+    }
+
+    /// The first-order form in x = [q; p] (module documentation).
+    pub fn state_space(&self) -> StateSpace {
+        let n = self.dofs();
+        let m = self.inputs();
+        let mass_inverse = Cholesky::new(self.mass.clone())
+            .expect("validated positive definite")
+            .inverse();
+        let c_minv = &self.damping * &mass_inverse;
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        a.view_mut((0, n), (n, n)).copy_from(&mass_inverse);
+        a.view_mut((n, 0), (n, n)).copy_from(&(-&self.stiffness));
+        a.view_mut((n, n), (n, n)).copy_from(&(-&c_minv));
+        let mut b = DMatrix::zeros(2 * n, m);
+        b.view_mut((0, 0), (n, m))
+            .copy_from(&(&mass_inverse * &self.input_damping));
+        b.view_mut((n, 0), (n, m))
+            .copy_from(&(&self.input_stiffness - &c_minv * &self.input_damping));
+        StateSpace { a, b, mass_inverse }
+    }
+
+    /// Undamped natural frequencies [rad/s], ascending, with mass-normalized mode shapes
+    /// (columns): det(K - w^2 M) = 0.
+    pub fn undamped_modes(&self) -> (Vec<f64>, DMatrix<f64>) {
+        let l = Cholesky::new(self.mass.clone())
+            .expect("validated positive definite")
+            .l();
+        let l_inv = l
+            .clone()
+            .try_inverse()
+            .expect("triangular with positive diagonal");
+        let reduced = &l_inv * &self.stiffness * l_inv.transpose();
+        let symmetric = (&reduced + reduced.transpose()) * 0.5;
+        let eigen = SymmetricEigen::new(symmetric);
+        let mut order: Vec<usize> = (0..self.dofs()).collect();
+        order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+        let omegas = order
+            .iter()
+            .map(|&i| eigen.eigenvalues[i].max(0.0).sqrt())
+            .collect();
+        let mut shapes = DMatrix::zeros(self.dofs(), self.dofs());
+        for (k, &i) in order.iter().enumerate() {
+            shapes.set_column(k, &(l_inv.transpose() * eigen.eigenvectors.column(i)));
+        }
+        (omegas, shapes)
+    }
+
+    /// Undamped natural frequencies [Hz], ascending.
+    pub fn natural_frequencies_hz(&self) -> Vec<f64> {
+        let (omegas, _) = self.undamped_modes();
+        omegas
+            .into_iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
+    }
+
+    /// x = [q; p] from displacements, velocities and road heights (p = M q' - F_hdot h).
+    pub fn state_from(
+        &self,
+        q: &DVector<f64>,
+        qdot: &DVector<f64>,
+        h: &DVector<f64>,
+    ) -> DVector<f64> {
+        let n = self.dofs();
+        let p = &self.mass * qdot - &self.input_damping * h;
+        let mut x = DVector::zeros(2 * n);
+        x.rows_mut(0, n).copy_from(q);
+        x.rows_mut(n, n).copy_from(&p);
+        x
+    }
+}

@@ -1,0 +1,4 @@
+//! The chapter's physics, in its notation and SI units. No FMI types, no `unsafe`.
+
+pub mod checks;
+pub mod quarter_car;

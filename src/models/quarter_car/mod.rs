@@ -1,0 +1,7 @@
+//! Quarter-car models (section 26.4).
+
+pub mod kinematics;
+pub mod two_dof;
+
+pub use kinematics::{SuspensionKinematics, TrailingArm};
+pub use two_dof::QuarterCar2Dof;
