@@ -2,9 +2,11 @@
 //! variable is which parameter, state or observation. One small file per FMU.
 
 pub mod linear_slave;
+pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
 
 pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 
 /// The slave types exported by the cdylib crates in `fmus/`.
+pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
 pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;

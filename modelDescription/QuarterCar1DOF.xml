@@ -1,0 +1,78 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Source of truth for the QuarterCar1DOF FMU's variables (see build.rs). -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="QuarterCar1DOF"
+  guid="@GUID@"
+  description="Quarter-car with a single degree of freedom: sprung mass on the suspension spring and damper, rigid tire, Eq. 26.7. Defaults: Example 26.1."
+  author="ride-comfort FMU project"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  variableNamingConvention="structured">
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="road.h" valueReference="0" causality="input" variability="continuous" description="h: vertical displacement of the supporting point, the road height (Eq. 26.7). Linear over a step with slope road.h_dot, or the derivative set by fmi2SetRealInputDerivatives">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.h_dot" valueReference="1" causality="input" variability="continuous" description="dh/dt: road vertical velocity, the slope of road.h over the next step (ignored when an input derivative of road.h was set)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sprung_mass" valueReference="10" causality="parameter" variability="fixed" description="m: sprung mass of the quarter car (Eq. 26.7)">
+      <Real unit="kg" min="0" start="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring_stiffness" valueReference="12" causality="parameter" variability="fixed" description="K: suspension spring stiffness (Eq. 26.7)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="25000"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_coefficient" valueReference="13" causality="parameter" variability="fixed" description="c: shock-absorber damping coefficient (Eq. 26.7)">
+      <Real unit="N.s/m" min="0" start="2150"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="20" causality="output" variability="continuous" initial="exact" description="z: sprung-mass displacement from static equilibrium, inertial frame (Eq. 26.7); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="21" causality="output" variability="continuous" initial="exact" description="dz/dt: sprung-mass vertical velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="22" causality="output" variability="continuous" initial="calculated" description="d2z/dt2: sprung-mass vertical acceleration, the comfort output (Eq. 26.7)">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection" valueReference="26" causality="output" variability="continuous" initial="calculated" description="h - z: suspension deflection, positive in jounce (compression)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection_rate" valueReference="27" causality="output" variability="continuous" initial="calculated" description="dh/dt - dz/dt: suspension deflection rate, positive in jounce">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.spring_force" valueReference="28" causality="output" variability="continuous" initial="calculated" description="K (h - z): dynamic spring force, positive in compression (Eq. 26.7)">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.damper_force" valueReference="29" causality="output" variability="continuous" initial="calculated" description="c (dh/dt - dz/dt): damper force, positive in compression (Eq. 26.7)">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Dynamic component of the vertical load on the road, positive in compression: c (dh/dt - dz/dt) + K (h - z) = m d2z/dt2, i.e. -F_z of Eq. 26.13">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_1" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="f = sqrt(K/m) / (2 pi): undamped natural frequency (Example 26.1)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio" valueReference="42" causality="calculatedParameter" variability="fixed" initial="calculated" description="zeta = c / c_cr, c_cr = 2 sqrt(K m) (Eq. 26.14)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="optimum_damping" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="c_opt = sqrt(K m / 2) (Eq. 26.12)">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_to_optimum_ratio" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c / c_opt (Eq. 26.12)">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown name="body.z" dependencies=""/>
+      <Unknown name="body.v" dependencies="road.h"/>
+      <Unknown name="body.a" dependencies="road.h road.h_dot"/>
+      <Unknown name="suspension.deflection" dependencies="road.h"/>
+      <Unknown name="suspension.deflection_rate" dependencies="road.h road.h_dot"/>
+      <Unknown name="suspension.spring_force" dependencies="road.h"/>
+      <Unknown name="suspension.damper_force" dependencies="road.h road.h_dot"/>
+      <Unknown name="tire.force" dependencies="road.h road.h_dot"/>
+    </Outputs>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,47 @@
+//! QuarterCar1DOF: Eq. 26.7 (modelDescription/QuarterCar1DOF.xml).
+
+use super::linear_slave::{LinearBinding, LinearSetup};
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::Values;
+use crate::generated::QuarterCar1DOF::{vr, DESCRIPTION};
+use crate::models::checks::hz;
+use crate::models::quarter_car::QuarterCar1Dof;
+
+pub struct QuarterCar1DofFmu;
+
+impl LinearBinding for QuarterCar1DofFmu {
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &[(vr::ROAD_H, vr::ROAD_H_DOT)]
+    }
+
+    fn build(v: &Values) -> Result<LinearSetup, String> {
+        let car = QuarterCar1Dof {
+            sprung_mass: v.get(vr::SPRUNG_MASS),
+            spring_stiffness: v.get(vr::SPRING_STIFFNESS),
+            damping_coefficient: v.get(vr::DAMPING_COEFFICIENT),
+        };
+        car.validate()?;
+        Ok(LinearSetup::new(car.system())
+            .state(0, vr::BODY_Z, vr::BODY_V, v)
+            .output(vr::BODY_A, car.body_acceleration())
+            .output(vr::SUSPENSION_DEFLECTION, car.suspension_deflection())
+            .output(
+                vr::SUSPENSION_DEFLECTION_RATE,
+                car.suspension_deflection_rate(),
+            )
+            .output(vr::SUSPENSION_SPRING_FORCE, car.spring_force())
+            .output(vr::SUSPENSION_DAMPER_FORCE, car.damper_force())
+            .output(vr::TIRE_FORCE, car.tire_force())
+            .calculated(vr::NATURAL_FREQUENCY_1, hz(car.natural_frequency()))
+            .calculated(vr::DAMPING_RATIO, car.damping_ratio())
+            .calculated(vr::OPTIMUM_DAMPING, car.optimum_damping())
+            .calculated(
+                vr::DAMPING_TO_OPTIMUM_RATIO,
+                car.damping_coefficient / car.optimum_damping(),
+            ))
+    }
+}
