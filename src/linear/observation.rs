@@ -60,7 +60,7 @@ impl Observation {
     }
 }
 
-/// One row of y = C_x x + D_h h + D_r r, x = [q; p] (see `second_order`).
+/// One row of y = C_x x + D_h h + D_r r, x = [q; w] (see `second_order`).
 #[derive(Clone, Debug)]
 pub struct OutputRow {
     pub x: DVector<f64>,
@@ -89,12 +89,11 @@ impl OutputRow {
         row
     }
 
-    /// Adds b . q' with q' = M^-1 (p + F_hdot h).
+    /// Adds b . q' with q' = w + M^-1 F_hdot h.
     fn add_velocity(&mut self, system: &SecondOrderSystem, space: &StateSpace, b: &DVector<f64>) {
         let n = system.dofs();
-        let w = space.mass_inverse.transpose() * b;
-        self.x.rows_mut(n, n).zip_apply(&w, |a, b| *a += b);
-        self.h += system.input_damping.transpose() * &w;
+        self.x.rows_mut(n, n).zip_apply(b, |a, b| *a += b);
+        self.h += (&space.mass_inverse * &system.input_damping).transpose() * b;
     }
 
     /// y for state x and inputs (h, r).

@@ -1,16 +1,19 @@
 //! Linear second-order models M q'' + C q' + K q = F_h h + F_hdot h' (exact-step.md) and their
 //! first-order form.
 //!
-//! The first-order state is x = [q; p] with p = M q' - F_hdot h. The road velocity then drops out
-//! of the state equation:
+//! The first-order state is x = [q; w] with w = q' - M^-1 F_hdot h (the velocity less the part the
+//! road velocity imposes through the dampers; M w is the momentum less the damper impulse of the
+//! road). The road velocity then drops out of the state equation:
 //!
-//!   q' = M^-1 (p + F_hdot h)
-//!   p' = -K q - C q' + F_h h
+//!   q' = w + M^-1 F_hdot h
+//!   w' = M^-1 (-K q - C q' + F_h h)
 //!
 //! so x' = A x + B h with the road height alone as input. A road that jumps (a master that
 //! connects only the height, holding it over each step) moves q' by M^-1 F_hdot dh, exactly the
-//! impulse the damper would transmit, and p stays continuous; a continuous road gives the usual
+//! impulse the damper would transmit, and w stays continuous; a continuous road gives the usual
 //! solution. Velocities and accelerations are outputs y = C_x x + D_h h + D_r r, with r = h'.
+//! (w rather than the momentum keeps A as well scaled as the usual [q; q'] form, which the
+//! matrix exponential's accuracy depends on.)
 
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 
@@ -68,23 +71,24 @@ impl SecondOrderSystem {
         Ok(())
     }
 
-    /// The first-order form in x = [q; p] (module documentation).
+    /// The first-order form in x = [q; w] (module documentation).
     pub fn state_space(&self) -> StateSpace {
         let n = self.dofs();
         let m = self.inputs();
         let mass_inverse = Cholesky::new(self.mass.clone())
             .expect("validated positive definite")
             .inverse();
-        let c_minv = &self.damping * &mass_inverse;
+        let minv_c = &mass_inverse * &self.damping;
+        let minv_fhd = &mass_inverse * &self.input_damping;
         let mut a = DMatrix::zeros(2 * n, 2 * n);
-        a.view_mut((0, n), (n, n)).copy_from(&mass_inverse);
-        a.view_mut((n, 0), (n, n)).copy_from(&(-&self.stiffness));
-        a.view_mut((n, n), (n, n)).copy_from(&(-&c_minv));
+        a.view_mut((0, n), (n, n)).fill_with_identity();
+        a.view_mut((n, 0), (n, n))
+            .copy_from(&(-&mass_inverse * &self.stiffness));
+        a.view_mut((n, n), (n, n)).copy_from(&(-&minv_c));
         let mut b = DMatrix::zeros(2 * n, m);
-        b.view_mut((0, 0), (n, m))
-            .copy_from(&(&mass_inverse * &self.input_damping));
+        b.view_mut((0, 0), (n, m)).copy_from(&minv_fhd);
         b.view_mut((n, 0), (n, m))
-            .copy_from(&(&self.input_stiffness - &c_minv * &self.input_damping));
+            .copy_from(&(&mass_inverse * &self.input_stiffness - &minv_c * &minv_fhd));
         StateSpace { a, b, mass_inverse }
     }
 
