@@ -1,1 +1,183 @@
-fn main() {}
+//! The demonstration of the main job: every packaged FMU in `target/fmu/` is loaded through the
+//! `fmi` crate (a real FMI importer: unzip, dlopen, fmi2Instantiate ...) and driven over the
+//! built-in default road, the Example 26.2 bump (h0 = 0.1 m, 0.3 m long, 30 m/s). The quarter cars
+//! are compared with the chapter, and QuarterCar2DOF is swept harmonically against Eq. 26.24.
+
+use std::path::{Path, PathBuf};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::schema::Causality;
+use fmi::traits::FmiImport;
+use ride_comfort::models::quarter_car::QuarterCar2Dof;
+
+const SPEED: f64 = 30.0;
+const BUMP_HEIGHT: f64 = 0.1;
+const BUMP_LENGTH: f64 = 0.3;
+const DT: f64 = 1e-4;
+
+type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+/// Road height of the Example 26.2 bump (Eq. 26.19) under a contact point reached at `t0`.
+fn bump(t: f64, t0: f64) -> f64 {
+    let tau = (t - t0) * SPEED / BUMP_LENGTH;
+    if (0.0..=1.0).contains(&tau) {
+        BUMP_HEIGHT * (std::f64::consts::PI * tau).sin()
+    } else {
+        0.0
+    }
+}
+
+struct Fmu {
+    import: Fmi2Import,
+    instance: InstanceCS,
+}
+
+impl Fmu {
+    fn load(path: &Path) -> Result<Fmu> {
+        let import: Fmi2Import = fmi::import::from_path(path)?;
+        let mut instance = import.instantiate_cs("demo", false, false)?;
+        instance.setup_experiment(None, 0.0, None)?;
+        instance.enter_initialization_mode()?;
+        instance.exit_initialization_mode()?;
+        Ok(Fmu { import, instance })
+    }
+
+    fn vr(&self, name: &str) -> Option<u32> {
+        self.import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.value_reference)
+    }
+
+    fn get(&mut self, vr: u32) -> Result<f64> {
+        let mut out = [0.0];
+        self.instance.get_real(&[vr], &mut out)?;
+        Ok(out[0])
+    }
+
+    /// Height inputs (not ending in `_dot`), each with its rate input and arrival delay.
+    fn road_inputs(&mut self, speed: f64) -> Result<Vec<(u32, Option<u32>, f64)>> {
+        let wheelbase = match self.vr("wheelbase") {
+            Some(vr) => self.get(vr)?,
+            None => 0.0,
+        };
+        let vars = &self.import.model_description().model_variables.variables;
+        let inputs: Vec<_> = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .collect();
+        Ok(inputs
+            .iter()
+            .filter(|v| !v.name.ends_with("_dot"))
+            .map(|v| {
+                let rate = inputs.iter().find(|r| r.name == format!("{}_dot", v.name));
+                let delay = if v.name.contains("rear") {
+                    wheelbase / speed
+                } else {
+                    0.0
+                };
+                (v.value_reference, rate.map(|r| r.value_reference), delay)
+            })
+            .collect())
+    }
+
+    /// Drives the FMU over `road(t, delay)` for `duration` s and returns the peak |value| of
+    /// each output, in declaration order, with names.
+    fn run(&mut self, road: impl Fn(f64, f64) -> f64, duration: f64) -> Result<Vec<(String, f64)>> {
+        let inputs = self.road_inputs(SPEED)?;
+        let vars = &self.import.model_description().model_variables.variables;
+        let outputs: Vec<(String, u32)> = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        let mut peaks = vec![0.0f64; outputs.len()];
+        let steps = (duration / DT).round() as usize;
+        for i in 0..steps {
+            let (t0, t1) = (i as f64 * DT, (i + 1) as f64 * DT);
+            for (h, rate, delay) in &inputs {
+                let (a, b) = (road(t0, *delay), road(t1, *delay));
+                self.instance.set_real(&[*h], &[a])?;
+                if let Some(rate) = rate {
+                    self.instance.set_real(&[*rate], &[(b - a) / DT])?;
+                }
+            }
+            self.instance.do_step(t0, DT, true)?;
+            for (peak, (_, vr)) in peaks.iter_mut().zip(&outputs) {
+                *peak = peak.max(self.get(*vr)?.abs());
+            }
+        }
+        Ok(outputs.into_iter().map(|(n, _)| n).zip(peaks).collect())
+    }
+}
+
+fn fmu_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu")
+}
+
+fn bump_all() -> Result<()> {
+    println!("Built-in default road: Example 26.2 bump, h0 = {BUMP_HEIGHT} m, {BUMP_LENGTH} m long, V = {SPEED} m/s, dt = {DT} s");
+    for description in ride_comfort::generated::ALL {
+        let id = description.model_identifier;
+        let mut fmu = Fmu::load(&fmu_dir().join(format!("{id}.fmu")))?;
+        let peaks = fmu.run(|t, delay| bump(t, 0.1 + delay), 1.5)?;
+        println!("\n{id}: peak |output| over 1.5 s");
+        for (name, peak) in peaks {
+            println!("  {name:<32} {peak:>12.6}");
+        }
+        if id == "QuarterCar1DOF" {
+            println!("  chapter (Example 26.2): maximum body displacement about 6 mm");
+        }
+    }
+    Ok(())
+}
+
+/// QuarterCar2DOF under h = h0 sin(w t): steady-state |z_s / h0| against Eq. 26.24.
+fn harmonic_sweep() -> Result<()> {
+    let car = QuarterCar2Dof::example_26_3();
+    println!("\nQuarterCar2DOF harmonic sweep (Example 26.3 data) against Eq. 26.24");
+    println!(
+        "  {:>8} {:>14} {:>14} {:>10}",
+        "f [Hz]", "FMU |zs/h|", "Eq. 26.24", "rel. diff"
+    );
+    for f in [0.5, 1.0, 1.42, 2.0, 5.0, 11.28, 20.0] {
+        let omega = 2.0 * std::f64::consts::PI * f;
+        let mut fmu = Fmu::load(&fmu_dir().join("QuarterCar2DOF.fmu"))?;
+        let (h, hd, z) = (
+            fmu.vr("road.h").unwrap(),
+            fmu.vr("road.h_dot").unwrap(),
+            fmu.vr("body.z").unwrap(),
+        );
+        let period = 1.0 / f;
+        let dt = period / 2000.0;
+        let settle = (12.0 / f).max(8.0); // transients (damping ratio 0.43 body, faster wheel) below 1e-9
+        let (mut t, mut peak) = (0.0, 0.0f64);
+        let mut i = 0usize;
+        while t < settle + period {
+            let (a, b) = ((omega * t).sin(), (omega * (t + dt)).sin());
+            fmu.instance.set_real(&[h, hd], &[a, (b - a) / dt])?;
+            fmu.instance.do_step(t, dt, true)?;
+            i += 1;
+            t = i as f64 * dt;
+            if t >= settle {
+                peak = peak.max(fmu.get(z)?.abs());
+            }
+        }
+        let exact = car.body_amplification(omega);
+        println!(
+            "  {f:>8.2} {peak:>14.8} {exact:>14.8} {:>10.1e}",
+            (peak - exact).abs() / exact
+        );
+    }
+    println!("  (the FMU sees the sine as chords of 1/2000 period: relative error ~ (w dt)^2 / 8 ~ 1e-6)");
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    bump_all()?;
+    harmonic_sweep()
+}
