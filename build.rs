@@ -31,6 +31,7 @@ struct Var {
     min: Option<f64>,
     max: Option<f64>,
     units: Vec<String>,
+    unit: Option<String>,
     description: String,
 }
 
@@ -244,6 +245,7 @@ fn parse_variables(root: roxmltree::Node) -> Result<Vec<Var>, String> {
             min: parse_f64(typed, "min").map_err(at)?,
             max: parse_f64(typed, "max").map_err(at)?,
             units,
+            unit: typed.attribute("unit").map(str::to_string),
             description: sv
                 .attribute("description")
                 .ok_or_else(|| at("every variable needs a description".into()))?
@@ -505,9 +507,9 @@ fn rust_module(id: &str, guid: &str, xml: &str, vars: &[Var], step: f64) -> Stri
             .map_or("None".into(), |i| format!("Some(Initial::{})", camel(i)));
         writeln!(
             m,
-            "        Variable {{ name: {:?}, value_reference: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, initial: {}, start: {}, min: {}, max: {}, description: {:?} }},",
+            "        Variable {{ name: {:?}, value_reference: {}, kind: Kind::{}, causality: Causality::{}, variability: Variability::{}, initial: {}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?} }},",
             v.name, v.vr, v.kind, camel(&v.causality), camel(&v.variability), initial,
-            opt(v.start), opt(v.min), opt(v.max), v.description
+            opt(v.start), opt(v.min), opt(v.max), v.unit.as_deref().unwrap_or(""), v.description
         )
         .unwrap();
     }

@@ -51,6 +51,8 @@ pub struct Variable {
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// Unit name ("" for Integer and Boolean variables).
+    pub unit: &'static str,
     pub description: &'static str,
 }
 

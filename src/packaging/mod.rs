@@ -1,6 +1,8 @@
 //! Packaging: an `.fmu` is a zip of modelDescription.xml, the binary under
 //! binaries/<platform>/<modelIdentifier>.<ext>, and documentation.
 
+pub mod docs;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
