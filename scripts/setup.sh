@@ -3,7 +3,7 @@
 # crate's bindgen, and (with --python) a venv in .venv with fmpy, numpy, scipy and pytest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if ! ldconfig -p 2>/dev/null | grep -q 'libclang'; then
+if ! dpkg -s libclang-dev >/dev/null 2>&1; then
     SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
     $SUDO apt-get update -qq
     $SUDO apt-get install -y -qq libclang-dev >/dev/null
