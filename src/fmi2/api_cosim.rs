@@ -29,7 +29,8 @@ pub unsafe fn do_step<S: Slave>(
     call::<S>(c, "fmi2DoStep", |inst| {
         inst.require("fmi2DoStep", phase::STEP_COMPLETE)?;
         check_step(inst, current_communication_point, step_size)?;
-        let slave = inst.slave.as_mut().expect("configured at initialization");
+        inst.ensure_configured()?;
+        let slave = inst.slave.as_mut().expect("configured above");
         let inputs = super::slave::Inputs {
             description: S::description(),
             values: &inst.values,
