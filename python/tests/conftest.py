@@ -28,7 +28,7 @@ def all_fmus():
 class Slave:
     """One instance of an FMU, with variables by name."""
 
-    def __init__(self, model_identifier, instance_name="instance", directory=None):
+    def __init__(self, model_identifier, instance_name="instance", directory=None, callbacks=None):
         self.path = fmu_path(model_identifier)
         self.md = read_model_description(self.path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
@@ -42,7 +42,7 @@ class Slave:
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self.fmu.instantiate()
+        self.fmu.instantiate(callbacks=callbacks)
         self.time = 0.0
 
     def initialize(self, start=0.0, parameters=None, stop=None):
@@ -78,3 +78,42 @@ class Slave:
         self.fmu.freeInstance()
         if self._owns_dir:
             shutil.rmtree(self._tmp, ignore_errors=True)
+
+
+# --- Additions for the generic and quarter-car tests (pytests branch) ---------------------------
+
+from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE  # noqa: E402
+
+
+def model_identifiers():
+    """modelIdentifier of every packaged FMU (file stem of target/fmu/*.fmu)."""
+    return [pathlib.Path(p).stem for p in all_fmus()]
+
+
+class LogRecorder:
+    """fmi2CallbackFunctions whose logger records (status, category, message) tuples."""
+
+    def __init__(self):
+        self.messages = []
+
+        def log(_env, _name, status, category, message):
+            text = message.decode("utf-8", "replace").replace("%%", "%")
+            self.messages.append((status, category.decode(), text))
+
+        self._logger = fmi2CallbackLoggerTYPE(log)  # keep a reference against GC
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+
+    def errors(self):
+        return [m for s, _, m in self.messages if s >= 3]
+
+    def clear(self):
+        self.messages.clear()
+
+
+class RecordingSlave(Slave):
+    """A Slave whose FMU logs into `self.log` (a LogRecorder); same API otherwise."""
+
+    def __init__(self, model_identifier, instance_name="instance", directory=None):
+        self.log = LogRecorder()
+        super().__init__(model_identifier, instance_name, directory, callbacks=self.log.callbacks)
