@@ -31,6 +31,39 @@ pub struct ExactStepper {
     scratch: DVector<f64>,
 }
 
+/// Diagonal D (powers of 2, so scaling is exact) that balances row and column norms of `a`
+/// (Parlett and Reinsch).
+fn balancing(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0; n];
+    for _ in 0..64 {
+        let mut converged = true;
+        for i in 0..n {
+            let off = |k: usize| (0..n).filter(move |&j| j != k);
+            let c: f64 = off(i).map(|j| (a[(j, i)] * d[i] / d[j]).abs()).sum();
+            let r: f64 = off(i).map(|j| (a[(i, j)] * d[j] / d[i]).abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (mut c2, mut r2, mut f) = (c, r, 1.0);
+            while c2 < r2 / 2.0 {
+                (c2, r2, f) = (c2 * 2.0, r2 / 2.0, f * 2.0);
+            }
+            while c2 >= r2 * 2.0 {
+                (c2, r2, f) = (c2 / 2.0, r2 * 2.0, f / 2.0);
+            }
+            if c2 + r2 < 0.95 * (c + r) {
+                converged = false;
+                d[i] *= f;
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    d
+}
+
 impl ExactStepper {
     /// `augmented` from [`super::observation::augmented_matrix`], `states` = dim x.
     pub fn new(augmented: DMatrix<f64>, states: usize) -> Self {
@@ -48,8 +81,13 @@ impl ExactStepper {
 
     /// [Phi Gamma_0 Gamma_1] for step `dt`.
     pub fn transition(&self, dt: f64) -> DMatrix<f64> {
-        let e = (&self.augmented * dt).exp();
-        e.rows(0, self.states).into_owned()
+        // exp(A) = D exp(D^-1 A D) D^-1: without balancing, the badly scaled state [q; p]
+        // (p = M q' is ~1e4 times q) loses accuracy in the small blocks of exp.
+        let a = &self.augmented * dt;
+        let d = balancing(&a);
+        let scaled = DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i]);
+        let e = scaled.exp();
+        DMatrix::from_fn(self.states, a.ncols(), |i, j| e[(i, j)] * d[i] / d[j])
     }
 
     fn slot_for(&mut self, dt: f64) -> usize {
