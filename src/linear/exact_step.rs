@@ -81,8 +81,8 @@ impl ExactStepper {
 
     /// [Phi Gamma_0 Gamma_1] for step `dt`.
     pub fn transition(&self, dt: f64) -> DMatrix<f64> {
-        // exp(A) = D exp(D^-1 A D) D^-1: without balancing, the badly scaled state [q; p]
-        // (p = M q' is ~1e4 times q) loses accuracy in the small blocks of exp.
+        // exp(A) = D exp(D^-1 A D) D^-1: balancing keeps exp accurate in the small blocks when
+        // states, inputs and their slopes differ in scale by orders of magnitude.
         let a = &self.augmented * dt;
         let d = balancing(&a);
         let scaled = DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i]);
