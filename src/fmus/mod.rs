@@ -10,3 +10,9 @@ pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 /// The slave types exported by the cdylib crates in `fmus/`.
 pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
 pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
+pub mod quarter_car_3dof;
+pub mod quarter_car_absorber;
+pub mod quarter_car_tire;
+pub type QuarterCar3DOF = LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>;
+pub type QuarterCarAbsorber = LinearSlave<quarter_car_absorber::QuarterCarAbsorberFmu>;
+pub type QuarterCarTire = LinearSlave<quarter_car_tire::QuarterCarTireFmu>;

@@ -190,10 +190,16 @@ mod tests {
         let tuning_hz = car.tuning_frequency() / (2.0 * std::f64::consts::PI);
         let mut others: Vec<f64> = f.into_iter().collect();
         let nearest = (0..3)
-            .min_by(|&i, &j| (others[i] - tuning_hz).abs().total_cmp(&(others[j] - tuning_hz).abs()))
+            .min_by(|&i, &j| {
+                (others[i] - tuning_hz)
+                    .abs()
+                    .total_cmp(&(others[j] - tuning_hz).abs())
+            })
             .unwrap();
         others.remove(nearest);
-        let two = QuarterCar2Dof::example_26_3().system().natural_frequencies_hz();
+        let two = QuarterCar2Dof::example_26_3()
+            .system()
+            .natural_frequencies_hz();
         for (a, b) in others.iter().zip(&two) {
             assert!((a - b).abs() < 1e-6 * b, "{a} vs {b}");
         }
@@ -247,8 +253,16 @@ mod tests {
                 }
             }
         }
-        assert!(best.0 >= bound * (1.0 - 1e-6), "grid {} below {bound}", best.0);
-        assert!(best.0 >= at_opt * (1.0 - 1e-3), "grid {} vs optimum {at_opt}", best.0);
+        assert!(
+            best.0 >= bound * (1.0 - 1e-6),
+            "grid {} below {bound}",
+            best.0
+        );
+        assert!(
+            best.0 >= at_opt * (1.0 - 1e-3),
+            "grid {} vs optimum {at_opt}",
+            best.0
+        );
         assert!((best.1 / k_opt - 1.0).abs() < 0.015, "best k_d {}", best.1);
     }
 
@@ -279,7 +293,10 @@ mod tests {
                 rhs[U] = d(p, cp);
                 let z = dyn_matrix.lu().solve(&rhs).unwrap();
                 let h = row.frequency_response(&space, 0, omega);
-                assert!((h - z[i]).norm() < 1e-12 * z[i].norm().max(1e-3), "dof {i} w = {omega}");
+                assert!(
+                    (h - z[i]).norm() < 1e-12 * z[i].norm().max(1e-3),
+                    "dof {i} w = {omega}"
+                );
             }
         }
     }

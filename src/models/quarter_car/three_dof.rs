@@ -164,7 +164,11 @@ mod tests {
             assert!((got - printed).abs() < 5e-3, "{got} vs {printed} Hz");
         }
         for (got, printed) in f.iter().zip([8.30, 59.68, 130.28]) {
-            assert!((got * TWO_PI - printed).abs() < 5e-3, "{} vs {printed}", got * TWO_PI);
+            assert!(
+                (got * TWO_PI - printed).abs() < 5e-3,
+                "{} vs {printed}",
+                got * TWO_PI
+            );
         }
     }
 
@@ -206,7 +210,10 @@ mod tests {
             rhs[U] = d(p, cp);
             let z = dyn_matrix.lu().solve(&rhs).unwrap();
             let h = row.frequency_response(&space, 0, omega);
-            assert!((h - z[S]).norm() < 1e-12 * z[S].norm().max(1.0), "w = {omega}");
+            assert!(
+                (h - z[S]).norm() < 1e-12 * z[S].norm().max(1.0),
+                "w = {omega}"
+            );
         }
     }
 

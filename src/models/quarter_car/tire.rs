@@ -92,7 +92,9 @@ impl ComponentModes {
         let mut psi = DMatrix::zeros(n, n);
         psi[(0, 0)] = 1.0;
         if internal > 0 {
-            let static_shape = -Cholesky::new(k22).expect("K22 is positive definite").solve(&k21);
+            let static_shape = -Cholesky::new(k22)
+                .expect("K22 is positive definite")
+                .solve(&k21);
             psi.view_mut((1, 0), (internal, 1)).copy_from(&static_shape);
             psi.view_mut((1, 1), (internal, internal)).copy_from(&phi);
         }
@@ -240,13 +242,24 @@ impl QuarterCarTire {
         let t = &self.tire;
         let road = {
             let mut f = DMatrix::zeros(full.dofs(), 1);
-            f.view_mut((1, 0), (t.ring_count, 1)).copy_from(&t.road_vector());
+            f.view_mut((1, 0), (t.ring_count, 1))
+                .copy_from(&t.road_vector());
             f
         };
         SecondOrderSystem {
             mass: full.assemble(&t.mass_matrix(), self.sprung_mass, 0.0, self.unsprung_mass),
-            damping: full.assemble(&t.link_matrix(t.ring_damping), 0.0, self.damping_coefficient, 0.0),
-            stiffness: full.assemble(&t.link_matrix(t.ring_stiffness), 0.0, self.spring_stiffness, 0.0),
+            damping: full.assemble(
+                &t.link_matrix(t.ring_damping),
+                0.0,
+                self.damping_coefficient,
+                0.0,
+            ),
+            stiffness: full.assemble(
+                &t.link_matrix(t.ring_stiffness),
+                0.0,
+                self.spring_stiffness,
+                0.0,
+            ),
             input_stiffness: &road * t.ring_stiffness,
             input_damping: &road * t.ring_damping,
         }
@@ -377,7 +390,11 @@ mod tests {
             assert!((w - printed).abs() < 5e-3, "{w} vs {printed} rad/s");
         }
         for (w, printed) in omegas.iter().zip([1.42, 11.61, 88.13]) {
-            assert!((hz(*w) - printed).abs() < 5e-3, "{} vs {printed} Hz", hz(*w));
+            assert!(
+                (hz(*w) - printed).abs() < 5e-3,
+                "{} vs {printed} Hz",
+                hz(*w)
+            );
         }
     }
 
@@ -411,11 +428,20 @@ mod tests {
         let last_r = OutputRow::new(&reduced, &rs, &car.contact_displacement());
         let last_f = OutputRow::new(&full, &fs, &Observation::zero(4, 1).q(3, 1.0));
         for omega in [1.0, 9.0, 73.0, 550.0, 950.0, 3000.0] {
-            let (a, b) = (body_r.frequency_response(&rs, 0, omega), body_f.frequency_response(&fs, 0, omega));
+            let (a, b) = (
+                body_r.frequency_response(&rs, 0, omega),
+                body_f.frequency_response(&fs, 0, omega),
+            );
             // 1e-15 absolute: round-off of a unit road input (the body response at 3000 rad/s is
             // only 1.5e-8, found by cancellation)
-            assert!((a - b).norm() < 1e-9 * b.norm() + 1e-15, "body w = {omega}: {a} vs {b}");
-            let (a, b) = (last_r.frequency_response(&rs, 0, omega), last_f.frequency_response(&fs, 0, omega));
+            assert!(
+                (a - b).norm() < 1e-9 * b.norm() + 1e-15,
+                "body w = {omega}: {a} vs {b}"
+            );
+            let (a, b) = (
+                last_r.frequency_response(&rs, 0, omega),
+                last_f.frequency_response(&fs, 0, omega),
+            );
             assert!((a - b).norm() < 1e-9 * b.norm(), "contact w = {omega}");
         }
     }

@@ -1,0 +1,145 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Source of truth for the QuarterCar3DOF FMU's variables. build.rs turns it into the packaged
+     modelDescription.xml (adding GUID, CoSimulation, units, log categories, ModelStructure indices)
+     and into the Rust table src/fmus uses. ModelStructure here names variables instead of indices. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="QuarterCar3DOF"
+  guid="@GUID@"
+  description="Quarter-car with secondary suspension, three degrees of freedom (sprung mass, auxiliary frame on elastomeric mounts, unsprung mass, tire), Eq. 26.35. Defaults: Example 26.4 with m_s = 240 kg instead of the stated 250 kg, because the printed natural frequencies (1.32, 9.50, 20.73 Hz) were computed with 240 kg (errata.md)."
+  author="ride-comfort FMU project"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  variableNamingConvention="structured">
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="road.h" valueReference="0" causality="input" variability="continuous" description="h: road height at the contact point (Eq. 26.35). Linear over a step with slope road.h_dot, or the derivative set by fmi2SetRealInputDerivatives">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.h_dot" valueReference="1" causality="input" variability="continuous" description="dh/dt: road vertical velocity at the contact point, the slope of road.h over the next step (ignored when an input derivative of road.h was set)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sprung_mass" valueReference="10" causality="parameter" variability="fixed" description="m_s: sprung mass (Eq. 26.35). Default 240 kg: Example 26.4 states 250 kg but its printed natural frequencies were computed with 240 kg (errata.md)">
+      <Real unit="kg" min="0" start="240"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame_mass" valueReference="11" causality="parameter" variability="fixed" description="m_t: mass of the auxiliary (secondary) frame carrying the suspension (Eq. 26.35)">
+      <Real unit="kg" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="unsprung_mass" valueReference="12" causality="parameter" variability="fixed" description="m_u: unsprung mass (Eq. 26.35)">
+      <Real unit="kg" min="0" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring_stiffness" valueReference="13" causality="parameter" variability="fixed" description="K: suspension spring stiffness, between sprung mass and frame (Eq. 26.35)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="25000"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_coefficient" valueReference="14" causality="parameter" variability="fixed" description="c: shock-absorber damping coefficient, between sprung mass and frame (Eq. 26.35)">
+      <Real unit="N.s/m" min="0" start="2150"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary_stiffness" valueReference="15" causality="parameter" variability="fixed" description="K_t: stiffness of the secondary suspension (elastomeric mounts), between frame and unsprung mass (Eq. 26.35)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary_damping" valueReference="16" causality="parameter" variability="fixed" description="c_t: damping coefficient of the secondary suspension, between frame and unsprung mass (Eq. 26.35)">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_stiffness" valueReference="17" causality="parameter" variability="fixed" description="P (k_t): radial tire stiffness (Eq. 26.35)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_damping" valueReference="18" causality="parameter" variability="fixed" description="c_p: tire damping (Eq. 26.35); Example 26.4 gives none">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="20" causality="output" variability="continuous" initial="exact" description="z_s: sprung-mass displacement from static equilibrium, inertial frame (Eq. 26.35); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="21" causality="output" variability="continuous" initial="exact" description="dz_s/dt: sprung-mass vertical velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="22" causality="output" variability="continuous" initial="calculated" description="d2z_s/dt2: sprung-mass vertical acceleration (the comfort output, Eqs. 26.35, 26.32)">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame.z" valueReference="23" causality="output" variability="continuous" initial="exact" description="z_t: auxiliary-frame displacement from static equilibrium, inertial frame (Eq. 26.35); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame.v" valueReference="24" causality="output" variability="continuous" initial="exact" description="dz_t/dt: auxiliary-frame vertical velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame.a" valueReference="25" causality="output" variability="continuous" initial="calculated" description="d2z_t/dt2: auxiliary-frame vertical acceleration (Eq. 26.35)">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.z" valueReference="26" causality="output" variability="continuous" initial="exact" description="z_u: unsprung-mass displacement from static equilibrium, inertial frame (Eq. 26.35); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.v" valueReference="27" causality="output" variability="continuous" initial="exact" description="dz_u/dt: unsprung-mass vertical velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.a" valueReference="28" causality="output" variability="continuous" initial="calculated" description="d2z_u/dt2: unsprung-mass vertical acceleration (Eq. 26.35)">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection" valueReference="29" causality="output" variability="continuous" initial="calculated" description="z_t - z_s: main suspension (sprung mass - frame) deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection_rate" valueReference="30" causality="output" variability="continuous" initial="calculated" description="d(z_t - z_s)/dt: main suspension (sprung mass - frame) deflection rate, positive in compression">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.spring_force" valueReference="31" causality="output" variability="continuous" initial="calculated" description="K*(z_t - z_s): main suspension (sprung mass - frame) spring force, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.damper_force" valueReference="32" causality="output" variability="continuous" initial="calculated" description="c*d(z_t - z_s)/dt: main suspension (sprung mass - frame) damper force, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary.deflection" valueReference="33" causality="output" variability="continuous" initial="calculated" description="z_u - z_t: secondary suspension (frame - unsprung mass) deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary.deflection_rate" valueReference="34" causality="output" variability="continuous" initial="calculated" description="d(z_u - z_t)/dt: secondary suspension (frame - unsprung mass) deflection rate, positive in compression">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary.spring_force" valueReference="35" causality="output" variability="continuous" initial="calculated" description="K_t*(z_u - z_t): secondary suspension (frame - unsprung mass) spring force, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary.damper_force" valueReference="36" causality="output" variability="continuous" initial="calculated" description="c_t*d(z_u - z_t)/dt: secondary suspension (frame - unsprung mass) damper force, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.deflection" valueReference="37" causality="output" variability="continuous" initial="calculated" description="h - z_u: dynamic tire deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force" valueReference="38" causality="output" variability="continuous" initial="calculated" description="F_z = P*(h - z_u) + c_p*(dh/dt - dz_u/dt): dynamic component of the vertical tire load, positive in compression (Eqs. 26.25, 26.35)">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_1" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_1: first undamped natural frequency (sprung-mass mode), det(K - w^2 M) = 0 with the matrices of Eq. 26.35 (Example 26.4: 1.32 Hz with m_s = 240 kg)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_2" valueReference="41" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_2: second undamped natural frequency (Example 26.4: 9.50 Hz)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_3" valueReference="42" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_3: third undamped natural frequency (Example 26.4: 20.73 Hz)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="zeta = c / (2 sqrt(K m_s)): main-suspension damping over critical damping (Eq. 26.14)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="optimum_damping" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c_opt = sqrt(K m_s / 2) sqrt((P + 2K)/P) (Eq. 26.29): the 2-DOF optimum with K, m_s and P, a reference only (the frame and secondary suspension are ignored)">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown name="body.z" dependencies=""/>
+      <Unknown name="body.v" dependencies=""/>
+      <Unknown name="body.a" dependencies=""/>
+      <Unknown name="frame.z" dependencies=""/>
+      <Unknown name="frame.v" dependencies=""/>
+      <Unknown name="frame.a" dependencies="road.h"/>
+      <Unknown name="wheel.z" dependencies=""/>
+      <Unknown name="wheel.v" dependencies="road.h"/>
+      <Unknown name="wheel.a" dependencies="road.h road.h_dot"/>
+      <Unknown name="suspension.deflection" dependencies=""/>
+      <Unknown name="suspension.deflection_rate" dependencies=""/>
+      <Unknown name="suspension.spring_force" dependencies=""/>
+      <Unknown name="suspension.damper_force" dependencies=""/>
+      <Unknown name="secondary.deflection" dependencies=""/>
+      <Unknown name="secondary.deflection_rate" dependencies="road.h"/>
+      <Unknown name="secondary.spring_force" dependencies=""/>
+      <Unknown name="secondary.damper_force" dependencies="road.h"/>
+      <Unknown name="tire.deflection" dependencies="road.h"/>
+      <Unknown name="tire.force" dependencies="road.h road.h_dot"/>
+    </Outputs>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,60 @@
+//! QuarterCar3DOF: Eq. 26.35, secondary suspension (modelDescription/QuarterCar3DOF.xml).
+
+use super::linear_slave::{LinearBinding, LinearSetup};
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::Values;
+use crate::generated::QuarterCar3DOF::{vr, DESCRIPTION};
+use crate::models::checks::hz;
+use crate::models::quarter_car::QuarterCar3Dof as Car;
+
+pub struct QuarterCar3DofFmu;
+
+impl LinearBinding for QuarterCar3DofFmu {
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &[(vr::ROAD_H, vr::ROAD_H_DOT)]
+    }
+
+    fn build(v: &Values) -> Result<LinearSetup, String> {
+        let car = Car {
+            sprung_mass: v.get(vr::SPRUNG_MASS),
+            frame_mass: v.get(vr::FRAME_MASS),
+            unsprung_mass: v.get(vr::UNSPRUNG_MASS),
+            spring_stiffness: v.get(vr::SPRING_STIFFNESS),
+            damping_coefficient: v.get(vr::DAMPING_COEFFICIENT),
+            secondary_stiffness: v.get(vr::SECONDARY_STIFFNESS),
+            secondary_damping: v.get(vr::SECONDARY_DAMPING),
+            tire_stiffness: v.get(vr::TIRE_STIFFNESS),
+            tire_damping: v.get(vr::TIRE_DAMPING),
+        };
+        car.validate()?;
+        let system = car.system();
+        let (omegas, _) = system.undamped_modes();
+        let (main, secondary, tire) = (car.suspension(), car.secondary(), car.tire());
+        Ok(LinearSetup::new(system)
+            .state(Car::BODY, vr::BODY_Z, vr::BODY_V, v)
+            .state(Car::FRAME, vr::FRAME_Z, vr::FRAME_V, v)
+            .state(Car::WHEEL, vr::WHEEL_Z, vr::WHEEL_V, v)
+            .output(vr::BODY_A, Car::acceleration(Car::BODY))
+            .output(vr::FRAME_A, Car::acceleration(Car::FRAME))
+            .output(vr::WHEEL_A, Car::acceleration(Car::WHEEL))
+            .output(vr::SUSPENSION_DEFLECTION, main.deflection())
+            .output(vr::SUSPENSION_DEFLECTION_RATE, main.deflection_rate())
+            .output(vr::SUSPENSION_SPRING_FORCE, main.spring_force())
+            .output(vr::SUSPENSION_DAMPER_FORCE, main.damper_force())
+            .output(vr::SECONDARY_DEFLECTION, secondary.deflection())
+            .output(vr::SECONDARY_DEFLECTION_RATE, secondary.deflection_rate())
+            .output(vr::SECONDARY_SPRING_FORCE, secondary.spring_force())
+            .output(vr::SECONDARY_DAMPER_FORCE, secondary.damper_force())
+            .output(vr::TIRE_DEFLECTION, tire.deflection())
+            .output(vr::TIRE_FORCE, tire.force())
+            .calculated(vr::NATURAL_FREQUENCY_1, hz(omegas[0]))
+            .calculated(vr::NATURAL_FREQUENCY_2, hz(omegas[1]))
+            .calculated(vr::NATURAL_FREQUENCY_3, hz(omegas[2]))
+            .calculated(vr::DAMPING_RATIO, car.damping_ratio())
+            .calculated(vr::OPTIMUM_DAMPING, car.optimum_damping()))
+    }
+}
