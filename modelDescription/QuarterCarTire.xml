@@ -76,7 +76,7 @@
     <ScalarVariable name="suspension.damper_force" valueReference="29" causality="output" variability="continuous" initial="calculated" description="c*d(z_u - z_s)/dt: suspension (body - wheel) damper force, positive in compression">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.contact_z" valueReference="30" causality="output" variability="continuous" initial="calculated" description="q_last = Psi_last [z_u, eta]: displacement of the ring touching the road (Eq. 26.41 with the kept modes)">
+    <ScalarVariable name="tire.contact_z" valueReference="30" causality="output" variability="continuous" initial="calculated" description="q_last = Psi_last [z_u, eta] + r h: displacement of the ring touching the road (Eq. 26.41 with the kept modes, plus the static correction r h of the dropped modes, r = sum k_0 phi_j,last^2/kappa_j; r = 0 when all modes are kept)">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tire.deflection" valueReference="31" causality="output" variability="continuous" initial="calculated" description="h - z_u: deflection of the whole tire (rim to road), positive in compression">
@@ -113,7 +113,7 @@
       <Unknown name="suspension.deflection_rate" dependencies="road.h"/>
       <Unknown name="suspension.spring_force" dependencies=""/>
       <Unknown name="suspension.damper_force" dependencies="road.h"/>
-      <Unknown name="tire.contact_z" dependencies=""/>
+      <Unknown name="tire.contact_z" dependencies="road.h"/>
       <Unknown name="tire.deflection" dependencies="road.h"/>
       <Unknown name="tire.force" dependencies="road.h road.h_dot"/>
     </Outputs>

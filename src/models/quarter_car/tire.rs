@@ -305,9 +305,31 @@ impl QuarterCarTire {
         psi.row(self.tire.ring_count - 1).iter().copied().collect()
     }
 
-    /// q_last = Psi_last . [z_u, eta] (Eq. 26.41): the ring touching the road.
+    /// Static correction of the dropped modes for the last ring (mode-acceleration method):
+    /// the constrained modes of Eq. 26.41 hold the road end fixed, so a truncated basis misses
+    /// the quasi-static deflection of the rings under the road force f = k_0 h e_last. Each
+    /// dropped mode j (unit-norm phi_j, modal stiffness kappa_j = phi_j' K22 phi_j) answers
+    /// quasi-statically with eta_j = phi_j,last k_0 h / kappa_j (also with the damper: C = (c_0/k_0) K),
+    /// so q_last gains r h with r = sum over dropped j of k_0 phi_j,last^2 / kappa_j.
+    /// r = 0 when all modes are kept (Remark 26.8); for Example 26.5 with one mode, r = 1/6.
+    pub fn contact_residual(&self) -> f64 {
+        let modes = self.modes();
+        let k22 = self.tire.link_matrix(self.tire.ring_stiffness);
+        let internal = self.tire.ring_count - 1;
+        let k22 = k22.view((1, 1), (internal, internal));
+        (self.mode_count..internal)
+            .map(|j| {
+                let phi = modes.phi.column(j);
+                let kappa = (phi.transpose() * k22 * phi)[(0, 0)];
+                self.tire.ring_stiffness * phi[internal - 1].powi(2) / kappa
+            })
+            .sum()
+    }
+
+    /// q_last = Psi_last . [z_u, eta] (Eq. 26.41) + r h (the dropped modes' static
+    /// correction, [`Self::contact_residual`]): the ring touching the road.
     pub fn contact_displacement(&self) -> Observation {
-        let mut o = self.observe();
+        let mut o = self.observe().h(0, self.contact_residual());
         for (j, w) in self.contact_row().into_iter().enumerate() {
             o = o.q(U + j, w);
         }
@@ -319,10 +341,12 @@ impl QuarterCarTire {
         self.observe().h(0, 1.0).q(U, -1.0)
     }
 
-    /// k_0 (h - q_last) + c_0 (h' - q_last'): force of the road on the last ring.
+    /// k_0 (h - q_last) + c_0 (h' - q_last'): force of the road on the last ring, with q_last
+    /// as in [`Self::contact_displacement`].
     pub fn tire_force(&self) -> Observation {
         let (k0, c0) = (self.tire.ring_stiffness, self.tire.ring_damping);
-        let mut o = self.observe().h(0, k0).hd(0, c0);
+        let keep = 1.0 - self.contact_residual();
+        let mut o = self.observe().h(0, k0 * keep).hd(0, c0 * keep);
         for (j, w) in self.contact_row().into_iter().enumerate() {
             o = o.q(U + j, -k0 * w).qd(U + j, -c0 * w);
         }
@@ -353,6 +377,7 @@ mod tests {
 
     /// Psi, M*, K*, C* and f* of Example 26.5 (Eqs. 26.41, 26.42), to the printed 4 digits.
     #[test]
+    #[allow(clippy::approx_constant)] // 0.7071 is the printed value, compared to 4 digits
     fn example_26_5_reduced_matrices() {
         let chain = RingChain::example_26_5();
         let psi = ComponentModes::of(&chain).psi;
@@ -458,6 +483,44 @@ mod tests {
             let psi = ComponentModes::of(&chain).psi;
             let k = psi.transpose() * chain.link_matrix(chain.ring_stiffness) * &psi;
             assert!((k[(0, 0)] - chain.static_stiffness()).abs() < 1e-9 * chain.static_stiffness());
+        }
+    }
+
+    /// The static correction: a road held at h (static) leaves every ring at h in the full
+    /// chain; the truncated model's q_last is exact with the correction (r = 1/6 for
+    /// Example 26.5 with one mode) and 0 with all modes. At 0.5 rad/s the tire force of the
+    /// truncated models (k = 0, 1) is within 1 % of the full chain's, whose value is dominated by
+    /// the small inertia forces; without the correction it would be off by k_0 r = 50 kN/m.
+    #[test]
+    fn dropped_modes_static_correction() {
+        use crate::linear::OutputRow;
+        let mut car = QuarterCarTire::example_26_5();
+        assert!((car.contact_residual() - 1.0 / 6.0).abs() < 1e-12);
+        car.mode_count = 2;
+        assert!(car.contact_residual().abs() < 1e-15);
+        car.mode_count = 0;
+        assert!((car.contact_residual() - 2.0 / 3.0).abs() < 1e-12);
+        let full = {
+            let mut c = car;
+            c.mode_count = 2;
+            c
+        };
+        let (fs, fsp) = (full.system(), full.system().state_space());
+        let full_force = OutputRow::new(&fs, &fsp, &full.tire_force());
+        for modes in [0, 1] {
+            car.mode_count = modes;
+            let (sys, sp) = (car.system(), car.system().state_space());
+            let force = OutputRow::new(&sys, &sp, &car.tire_force());
+            let z = OutputRow::new(&sys, &sp, &car.contact_displacement());
+            // static: the whole car follows h, the contact ring too
+            let static_z = z.frequency_response(&sp, 0, 1e-9);
+            assert!((static_z.re - 1.0).abs() < 1e-9, "k = {modes}: {static_z}");
+            let (a, b) = (
+                force.frequency_response(&sp, 0, 0.5),
+                full_force.frequency_response(&fsp, 0, 0.5),
+            );
+            assert!((a - b).norm() < 1e-2 * b.norm(), "k = {modes}: {a} vs {b}");
+            assert!(b.norm() < 1e3, "{b}");
         }
     }
 }
