@@ -2,6 +2,7 @@
 //!
 //! Separate rooms:
 //! - [`models`]: the physics, plain Rust, chapter notation, no FMI types;
+//! - [`integrate`]: error-controlled Runge-Kutta integration of nonlinear models;
 //! - [`linear`]: exact stepping of linear models (matrix exponential of the augmented system);
 //! - [`fmi2`]: the generic FMI 2.0 layer, knowing no model;
 //! - [`fmus`]: the small per-model bindings between physics and the FMI layer;
@@ -9,6 +10,7 @@
 
 pub mod fmi2;
 pub mod fmus;
+pub mod integrate;
 pub mod linear;
 pub mod models;
 pub mod packaging;
