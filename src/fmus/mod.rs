@@ -10,3 +10,4 @@ pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 /// The slave types exported by the cdylib crates in `fmus/`.
 pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
 pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
+pub mod ode_slave;

@@ -10,10 +10,12 @@
 
 mod control;
 mod dopri5;
+mod model;
 mod tableau;
 
 pub use control::Tolerances;
 pub use dopri5::{DenseOutput, Dopri5, IntegrationError, Stats, Verdict};
+pub use model::{OdeModel, Road};
 
 #[cfg(test)]
 mod tests;

@@ -2,3 +2,4 @@
 
 pub mod checks;
 pub mod quarter_car;
+pub mod roll;

@@ -1,0 +1,294 @@
+//! One adapter for every nonlinear (or first-order) model: an [`OdeBinding`] says how the
+//! variables of one FMU map to an [`OdeModel`]; [`OdeSlave`] integrates it over each
+//! communication step with the error-controlled Dormand-Prince 5(4) of `crate::integrate`.
+//!
+//! - Inputs: over a step [t, t + dt] each road input is the line u + r (tau - t) (value and
+//!   slope from `Inputs`), evaluated at every stage time; the model sees both u(tau) and r.
+//! - Tolerance: rtol = the tolerance of fmi2SetupExperiment (default [`DEFAULT_TOLERANCE`]),
+//!   atol_i = rtol * the model's nominal magnitude of state i.
+//! - The integrator keeps its step size (and PI-controller memory) across communication points
+//!   and ends every step exactly on the communication point: the result depends on the
+//!   communication step only within the tolerance. Both are part of the FMU state, so a
+//!   restored state continues bit for bit.
+//! - Integration failure (step-size underflow, non-finite derivatives) returns Err, which the
+//!   FMI layer reports as fmi2Discard.
+//! - Road jumps: a master that connects only the road value makes it jump at communication
+//!   points. A model should then use states in which the road rate does not appear in the
+//!   derivatives (for a damper, the integrated momentum p = J phi' - Gamma alpha): the state stays
+//!   continuous, the velocity jumps by Gamma d(alpha) / J, exactly the impulse of the damper.
+//! - Output derivatives: the model's exact ones when it provides them
+//!   ([`OdeModel::output_derivative`]); else central differences along the flow,
+//!   dy/dt = [y(x + e f, u + e r) - y(x - e f, u - e r)] / 2e (the chain rule to O(e^2), with
+//!   e = [`FLOW_STEP`]; relative error ~ (e w)^2 / 6 ~ 1e-8 for modes w below 100 Hz), and the
+//!   second derivative as the central difference of that with e2 = [`FLOW_STEP_2`] (relative
+//!   error ~ 1e-6).
+//! - Partial derivatives w.r.t. inputs, at a fixed state: central differences in the road value
+//!   and slope with step [`INPUT_STEP`] (max(1, |u|) scaled); exact up to round-off for outputs
+//!   at most quadratic in the inputs (all outputs of the roll models).
+
+use std::marker::PhantomData;
+
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::{Inputs, Slave, Values};
+use crate::integrate::{Dopri5, Tolerances};
+pub use crate::integrate::{OdeModel, Road};
+
+/// Relative tolerance when the master sets none.
+pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// Time step [s] of the first-derivative central difference along the flow.
+pub const FLOW_STEP: f64 = 1e-6;
+/// Time step [s] of the second-derivative central difference along the flow.
+pub const FLOW_STEP_2: f64 = 1e-4;
+/// Relative input step of the partial-derivative central differences.
+pub const INPUT_STEP: f64 = 1e-6;
+
+/// What one ODE FMU declares.
+pub trait OdeBinding: 'static {
+    type Model: OdeModel;
+    fn description() -> &'static ModelDescription;
+    /// Road inputs in the model's order: (value vr, rate vr).
+    fn road() -> &'static [(u32, u32)];
+    /// The model and initial state for the current variable values.
+    fn build(values: &Values) -> Result<OdeSetup<Self::Model>, String>;
+}
+
+type OutputOf<M> = <M as OdeModel>::Output;
+
+/// A model as an FMU sees it.
+pub struct OdeSetup<M: OdeModel> {
+    pub model: M,
+    pub x0: Vec<f64>,
+    outputs: Vec<(u32, OutputOf<M>)>,
+    calculated: Vec<(u32, f64)>,
+}
+
+impl<M: OdeModel> OdeSetup<M> {
+    pub fn new(model: M, x0: Vec<f64>) -> Self {
+        OdeSetup {
+            model,
+            x0,
+            outputs: Vec::new(),
+            calculated: Vec::new(),
+        }
+    }
+
+    /// Output or local `vr` is `output`.
+    pub fn output(mut self, vr: u32, output: OutputOf<M>) -> Self {
+        self.outputs.push((vr, output));
+        self
+    }
+
+    pub fn calculated(mut self, vr: u32, value: f64) -> Self {
+        self.calculated.push((vr, value));
+        self
+    }
+}
+
+pub struct OdeSlave<B: OdeBinding> {
+    model: B::Model,
+    outputs: Vec<(u32, OutputOf<B::Model>)>,
+    calculated: Vec<(u32, f64)>,
+    solver: Dopri5,
+    /// Time since initialization.
+    t: f64,
+    x: Vec<f64>,
+    _binding: PhantomData<B>,
+}
+
+impl<B: OdeBinding> OdeSlave<B> {
+    fn lookup(&self, vr: u32) -> Option<OutputOf<B::Model>> {
+        self.outputs.iter().find(|(v, _)| *v == vr).map(|(_, o)| *o)
+    }
+
+    /// Road values and slopes at the current time.
+    fn road(inputs: &Inputs) -> (Vec<f64>, Vec<f64>) {
+        B::road()
+            .iter()
+            .map(|(u, _)| (inputs.value(*u), inputs.slope(*u)))
+            .unzip()
+    }
+
+    fn value(&self, o: OutputOf<B::Model>, t: f64, x: &[f64], u: &[f64], r: &[f64]) -> f64 {
+        let road = Road { value: u, slope: r };
+        self.model.output(o, t, x, &road)
+    }
+
+    /// Value of `o` at the point reached from (t, x, u) by moving `e` along the flow.
+    fn along_flow(
+        &self,
+        o: OutputOf<B::Model>,
+        e: f64,
+        order: u32,
+        x: &[f64],
+        u: &[f64],
+        r: &[f64],
+    ) -> f64 {
+        let mut dx = vec![0.0; x.len()];
+        let road = Road { value: u, slope: r };
+        self.model.derivatives(self.t, x, &road, &mut dx);
+        let xs: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + e * d).collect();
+        let us: Vec<f64> = u.iter().zip(r).map(|(u, r)| u + e * r).collect();
+        if order == 0 {
+            self.value(o, self.t + e, &xs, &us, r)
+        } else {
+            self.flow_derivative(o, &xs, &us, r)
+        }
+    }
+
+    /// dy/dt by a central difference along the flow (module documentation).
+    fn flow_derivative(&self, o: OutputOf<B::Model>, x: &[f64], u: &[f64], r: &[f64]) -> f64 {
+        let e = FLOW_STEP;
+        (self.along_flow(o, e, 0, x, u, r) - self.along_flow(o, -e, 0, x, u, r)) / (2.0 * e)
+    }
+
+    fn flow_second_derivative(
+        &self,
+        o: OutputOf<B::Model>,
+        x: &[f64],
+        u: &[f64],
+        r: &[f64],
+    ) -> f64 {
+        let e = FLOW_STEP_2;
+        (self.along_flow(o, e, 1, x, u, r) - self.along_flow(o, -e, 1, x, u, r)) / (2.0 * e)
+    }
+
+    /// d y / d u_j (`slope` false) or d y / d r_j (`slope` true) by a central difference.
+    fn input_partial(&self, o: OutputOf<B::Model>, j: usize, slope: bool, inputs: &Inputs) -> f64 {
+        let (u, r) = Self::road(inputs);
+        let base = if slope { r[j] } else { u[j] };
+        let d = INPUT_STEP * base.abs().max(1.0);
+        let shifted = |s: f64| {
+            let (mut u, mut r) = (u.clone(), r.clone());
+            if slope {
+                r[j] += s
+            } else {
+                u[j] += s
+            }
+            self.value(o, self.t, &self.x, &u, &r)
+        };
+        (shifted(d) - shifted(-d)) / (2.0 * d)
+    }
+}
+
+impl<B: OdeBinding> Slave for OdeSlave<B> {
+    fn description() -> &'static ModelDescription {
+        B::description()
+    }
+
+    fn rate_inputs() -> &'static [(u32, u32)] {
+        B::road()
+    }
+
+    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
+        let setup = B::build(values)?;
+        let n = setup.model.dimension();
+        if setup.x0.len() != n || setup.x0.iter().any(|v| !v.is_finite()) {
+            return Err(format!("the initial state must be {n} finite values"));
+        }
+        let rtol = tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        let solver = Dopri5::new(Tolerances::scaled(rtol, &setup.model.nominal()));
+        Ok(OdeSlave {
+            model: setup.model,
+            outputs: setup.outputs,
+            calculated: setup.calculated,
+            solver,
+            t: 0.0,
+            x: setup.x0,
+            _binding: PhantomData,
+        })
+    }
+
+    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
+        self.calculated.clone()
+    }
+
+    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
+        let o = self.lookup(vr)?;
+        let (u, r) = Self::road(inputs);
+        Some(self.value(o, self.t, &self.x, &u, &r))
+    }
+
+    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        let (u0, r) = Self::road(inputs);
+        let (t0, model) = (self.t, &self.model);
+        let mut u = u0.clone();
+        let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
+            for j in 0..u.len() {
+                u[j] = u0[j] + r[j] * (tau - t0);
+            }
+            model.derivatives(
+                tau,
+                x,
+                &Road {
+                    value: &u,
+                    slope: &r,
+                },
+                dx,
+            );
+        };
+        self.solver
+            .integrate(f, t0, t0 + dt, &mut self.x)
+            .map_err(|e| e.to_string())?;
+        self.t = t0 + dt;
+        Ok(())
+    }
+
+    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
+        let o = self.lookup(vr)?;
+        let (u, r) = Self::road(inputs);
+        let road = Road {
+            value: &u,
+            slope: &r,
+        };
+        if let Some(d) = self
+            .model
+            .output_derivative(o, order, self.t, &self.x, &road)
+        {
+            return Some(d);
+        }
+        match order {
+            0 => Some(self.value(o, self.t, &self.x, &u, &r)),
+            1 => Some(self.flow_derivative(o, &self.x, &u, &r)),
+            2 => Some(self.flow_second_derivative(o, &self.x, &u, &r)),
+            _ => None,
+        }
+    }
+
+    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
+        let o = self.lookup(unknown)?;
+        let mut partial = 0.0;
+        for (j, (u, _)) in B::road().iter().enumerate() {
+            if *u == known {
+                partial += self.input_partial(o, j, false, inputs);
+            }
+            let sensitivity = inputs.slope_sensitivity(*u, known);
+            if sensitivity != 0.0 {
+                partial += sensitivity * self.input_partial(o, j, true, inputs);
+            }
+        }
+        Some(partial)
+    }
+
+    /// [x..., t, h, err_old]
+    fn save_state(&self) -> Vec<f64> {
+        let mut state = self.x.clone();
+        state.push(self.t);
+        state.extend(self.solver.memory());
+        state
+    }
+
+    fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
+        let n = self.x.len();
+        if state.len() != n + 3 || state.iter().any(|v| !v.is_finite()) {
+            return Err(format!(
+                "expected {} finite state values, got {}",
+                n + 3,
+                state.len()
+            ));
+        }
+        self.x.copy_from_slice(&state[..n]);
+        self.t = state[n];
+        self.solver.set_memory([state[n + 1], state[n + 2]]);
+        Ok(())
+    }
+}

@@ -1,0 +1,373 @@
+//! Roll with one degree of freedom (section 26.6.1, Eq. 26.119), nonlinear in the overturning
+//! moment m_s g h_G sin(phi):
+//!
+//!   J_x phi'' + (G1 + G2) phi' + (chi1 + chi2) phi - m_s g h_G sin(phi)
+//!       = G1 alpha1' + G2 alpha2' + chi1 alpha1 + chi2 alpha2.
+//!
+//! State x = [phi, p] with p = J_x phi' - G1 alpha1 - G2 alpha2 (the damping of the road input
+//! integrated, as in `linear::second_order`):
+//!
+//!   phi' = (p + G1 alpha1 + G2 alpha2) / J_x,
+//!   p'   = -(G1 + G2) phi' - (chi1 + chi2) phi + m_s g h_G sin(phi) + chi1 alpha1 + chi2 alpha2,
+//!
+//! so the road rates do not enter the derivatives and a road that jumps moves phi' by
+//! G_i d(alpha_i) / J_x, the impulse of the dampers, with p continuous.
+
+use super::axle::AxleRoll;
+use super::passenger::Passenger;
+use crate::integrate::{OdeModel, Road};
+use crate::models::checks::{hz, positive};
+
+pub const FRONT: usize = 0;
+pub const REAR: usize = 1;
+
+#[derive(Clone, Copy, Debug)]
+pub struct Roll1Dof {
+    /// m_s [kg]
+    pub sprung_mass: f64,
+    /// J_x: roll moment of inertia of the sprung mass about the roll axis [kg m^2]
+    pub roll_inertia: f64,
+    /// h_G: height of the centre of mass above the roll axis [m]
+    pub cg_height: f64,
+    /// g [m/s^2]
+    pub gravity: f64,
+    pub axles: [AxleRoll; 2],
+    pub passenger: Passenger,
+}
+
+/// The outputs of the roll models.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RollOutput {
+    Roll,
+    RollRate,
+    RollAcceleration,
+    /// chi_i (phi - alpha_i) + G_i (phi' - alpha_i'), the roll moment of suspension i.
+    SuspensionMoment(usize),
+    PassengerLateral,
+    PassengerVertical,
+    PassengerLateralSpecificForce,
+}
+
+impl Roll1Dof {
+    /// Example 26.11 (h_G = 0.50 m above the roll axis, errata), no anti-roll bar.
+    pub fn example_26_11() -> Self {
+        let axle = |k, c| AxleRoll {
+            axle_stiffness: k,
+            axle_damping: c,
+            spring_offset: 0.5,
+            anti_roll_bar_stiffness: 0.0,
+        };
+        Roll1Dof {
+            sprung_mass: 1080.0,
+            roll_inertia: 388.8,
+            cg_height: 0.5,
+            gravity: 9.81,
+            axles: [axle(45e3, 3820.0), axle(38e3, 2865.0)],
+            passenger: Passenger {
+                height: 0.5,
+                offset: 0.0,
+            },
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        positive("sprung_mass", self.sprung_mass)?;
+        positive("roll_inertia", self.roll_inertia)?;
+        crate::models::checks::non_negative("cg_height", self.cg_height)?;
+        positive("gravity", self.gravity)?;
+        self.axles[FRONT].validate("front")?;
+        self.axles[REAR].validate("rear")?;
+        let margin = self.stability_margin();
+        if margin <= 0.0 {
+            return Err(format!(
+                "stability margin chi1 + chi2 - m_s g h_G = {margin} N m/rad is not positive \
+                 (Eq. 26.120): the roll stiffness cannot hold the overturning moment; lower \
+                 cg_height or raise the roll stiffness"
+            ));
+        }
+        Ok(())
+    }
+
+    /// chi1 + chi2.
+    pub fn roll_stiffness(&self) -> f64 {
+        self.axles.iter().map(AxleRoll::roll_stiffness).sum()
+    }
+
+    /// G1 + G2.
+    pub fn roll_damping(&self) -> f64 {
+        self.axles.iter().map(AxleRoll::roll_damping).sum()
+    }
+
+    /// m_s g h_G: the overturning stiffness.
+    pub fn overturning_stiffness(&self) -> f64 {
+        self.sprung_mass * self.gravity * self.cg_height
+    }
+
+    /// chi1 + chi2 - m_s g h_G.
+    pub fn stability_margin(&self) -> f64 {
+        self.roll_stiffness() - self.overturning_stiffness()
+    }
+
+    /// Eq. 26.120 [Hz]; `with_gravity` false drops m_s g h_G.
+    pub fn roll_frequency(&self, with_gravity: bool) -> f64 {
+        hz((self.effective_stiffness(with_gravity) / self.roll_inertia).sqrt())
+    }
+
+    /// Eq. 26.121.
+    pub fn optimum_roll_damping(&self, with_gravity: bool) -> f64 {
+        (self.roll_inertia * self.effective_stiffness(with_gravity) / 2.0).sqrt()
+    }
+
+    fn effective_stiffness(&self, with_gravity: bool) -> f64 {
+        if with_gravity {
+            self.stability_margin()
+        } else {
+            self.roll_stiffness()
+        }
+    }
+
+    /// phi / alpha_t on a uniform transverse slope (Eq. 26.122).
+    pub fn roll_gain_on_slope(&self) -> f64 {
+        self.roll_stiffness() / self.stability_margin()
+    }
+
+    /// The state [phi, p] for roll angle, roll rate and road slopes.
+    pub fn state_from(&self, phi: f64, phi_dot: f64, alpha: [f64; 2]) -> [f64; 2] {
+        let g = self.axles.map(|a| a.roll_damping());
+        [
+            phi,
+            self.roll_inertia * phi_dot - g[0] * alpha[0] - g[1] * alpha[1],
+        ]
+    }
+
+    /// [phi, phi', ..., phi''''] along the trajectory, the road on its lines (alpha'' = 0).
+    pub fn jet(&self, x: &[f64], road: &Road) -> [f64; 5] {
+        let (j, mgh) = (self.roll_inertia, self.overturning_stiffness());
+        let (chi, gam) = (self.roll_stiffness(), self.roll_damping());
+        let (a, r) = (road.value, road.slope);
+        let (c1, c2) = (
+            self.axles[FRONT].roll_stiffness(),
+            self.axles[REAR].roll_stiffness(),
+        );
+        let (g1, g2) = (
+            self.axles[FRONT].roll_damping(),
+            self.axles[REAR].roll_damping(),
+        );
+        let phi = x[0];
+        let (s, c) = phi.sin_cos();
+        let d1 = (x[1] + g1 * a[0] + g2 * a[1]) / j;
+        let d2 =
+            (-gam * d1 - chi * phi + mgh * s + g1 * r[0] + g2 * r[1] + c1 * a[0] + c2 * a[1]) / j;
+        let d3 = (-gam * d2 - chi * d1 + mgh * c * d1 + c1 * r[0] + c2 * r[1]) / j;
+        let d4 = (-gam * d3 - chi * d2 + mgh * (c * d2 - s * d1 * d1)) / j;
+        [phi, d1, d2, d3, d4]
+    }
+
+    /// k-th derivative (k <= 2) of output `o`.
+    fn output_jet(&self, o: RollOutput, k: usize, x: &[f64], road: &Road) -> f64 {
+        let jet = self.jet(x, road);
+        match o {
+            RollOutput::Roll => jet[k],
+            RollOutput::RollRate => jet[k + 1],
+            RollOutput::RollAcceleration => jet[k + 2],
+            RollOutput::SuspensionMoment(i) => {
+                let alpha = [road.value[i], road.slope[i], 0.0, 0.0];
+                let axle = &self.axles[i];
+                axle.roll_stiffness() * (jet[k] - alpha[k])
+                    + axle.roll_damping() * (jet[k + 1] - alpha[k + 1])
+            }
+            RollOutput::PassengerLateral => self.passenger.lateral_acceleration(&jet, k),
+            RollOutput::PassengerVertical => self.passenger.vertical_acceleration(&jet, k),
+            RollOutput::PassengerLateralSpecificForce => {
+                self.passenger.lateral_specific_force(&jet, k, self.gravity)
+            }
+        }
+    }
+}
+
+impl OdeModel for Roll1Dof {
+    type Output = RollOutput;
+
+    fn dimension(&self) -> usize {
+        2
+    }
+
+    /// 0.01 rad and the momentum of 0.01 rad/s.
+    fn nominal(&self) -> Vec<f64> {
+        vec![0.01, 0.01 * self.roll_inertia]
+    }
+
+    fn derivatives(&self, _t: f64, x: &[f64], road: &Road, dx: &mut [f64]) {
+        let jet = self.jet(x, road);
+        let g = [
+            self.axles[FRONT].roll_damping(),
+            self.axles[REAR].roll_damping(),
+        ];
+        dx[0] = jet[1];
+        // p' = J phi'' - G1 alpha1' - G2 alpha2'
+        dx[1] = self.roll_inertia * jet[2] - g[0] * road.slope[0] - g[1] * road.slope[1];
+    }
+
+    fn output(&self, o: RollOutput, _t: f64, x: &[f64], road: &Road) -> f64 {
+        self.output_jet(o, 0, x, road)
+    }
+
+    fn output_derivative(
+        &self,
+        o: RollOutput,
+        order: u32,
+        _t: f64,
+        x: &[f64],
+        road: &Road,
+    ) -> Option<f64> {
+        (order <= 2).then(|| self.output_jet(o, order as usize, x, road))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol
+    }
+
+    /// Example 26.11: chi1 = 11.25, chi2 = 9.5 kNm/rad, G1 = 955, G2 = 716 Nms/rad.
+    #[test]
+    fn example_26_11_stiffness_and_damping() {
+        let car = Roll1Dof::example_26_11();
+        assert!(close(car.axles[FRONT].roll_stiffness(), 11250.0, 1e-9));
+        assert!(close(car.axles[REAR].roll_stiffness(), 9500.0, 1e-9));
+        assert!(close(car.axles[FRONT].roll_damping(), 955.0, 1e-9));
+        // 716.25, printed rounded to 716
+        assert!(close(car.axles[REAR].roll_damping(), 716.0, 0.5));
+        // total 1671 Nms/rad (printed "1.671")
+        assert!(close(car.roll_damping(), 1671.0, 0.5));
+    }
+
+    /// Example 26.11 (h_G = 0.5 m, errata): 1.00 Hz with gravity, 1.16 Hz without; optimum
+    /// damping 1733 Nms/rad with gravity and 2008 without (the chapter: "neglecting the
+    /// gravitational effect (2.008)", "taking it into account (1.733)"); 1.13 Hz with a
+    /// 4000 Nm/rad anti-roll bar at the front. Tolerances: half a unit of the last printed digit.
+    #[test]
+    fn example_26_11_frequencies_and_optimum_damping() {
+        let car = Roll1Dof::example_26_11();
+        assert!(
+            close(car.roll_frequency(true), 1.00, 0.005),
+            "{}",
+            car.roll_frequency(true)
+        );
+        assert!(close(car.roll_frequency(false), 1.16, 0.005));
+        assert!(close(car.optimum_roll_damping(true), 1733.0, 0.5));
+        assert!(close(car.optimum_roll_damping(false), 2008.0, 0.5));
+        let mut bar = car;
+        bar.axles[FRONT].anti_roll_bar_stiffness = 4000.0;
+        assert!(
+            close(bar.roll_frequency(true), 1.13, 0.005),
+            "{}",
+            bar.roll_frequency(true)
+        );
+    }
+
+    /// Eq. 26.122 is the static solution of the linearised Eq. 26.119; the nonlinear static
+    /// solution chi (phi - alpha) = m_s g h_G sin(phi) lies slightly below it.
+    #[test]
+    fn steady_state_on_slope() {
+        let car = Roll1Dof::example_26_11();
+        let alpha = 5f64.to_radians();
+        let linear = alpha * car.roll_gain_on_slope();
+        let road = Road {
+            value: &[alpha, alpha],
+            slope: &[0.0, 0.0],
+        };
+        let x = car.state_from(linear, 0.0, [alpha, alpha]);
+        let mut dx = [0.0; 2];
+        car.derivatives(0.0, &x, &road, &mut dx);
+        // residual = m_s g h_G (sin(phi) - phi) < 0, of order phi^3/6
+        let residual = car.overturning_stiffness() * (linear.sin() - linear);
+        assert!(close(dx[1], residual, 1e-9 * car.roll_stiffness()));
+        assert!(dx[0].abs() < 1e-15);
+    }
+
+    /// The exact output derivatives agree with central differences of the outputs along an
+    /// accurately integrated trajectory (step 1e-4 s: O(h^2 w^2) ~ 1e-7 relative).
+    #[test]
+    fn output_derivatives_match_the_trajectory() {
+        let mut car = Roll1Dof::example_26_11();
+        car.passenger.offset = 0.4;
+        let (a, r) = ([0.05, 0.02], [0.3, 0.1]);
+        let x0 = car.state_from(0.03, 0.2, a);
+        let mut solver = crate::integrate::Dopri5::new(crate::integrate::Tolerances::scaled(
+            1e-12,
+            &car.nominal(),
+        ));
+        let at = |t: f64, solver: &mut crate::integrate::Dopri5| {
+            let mut x = x0;
+            let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
+                let u = [a[0] + r[0] * tau, a[1] + r[1] * tau];
+                car.derivatives(
+                    tau,
+                    x,
+                    &Road {
+                        value: &u,
+                        slope: &r,
+                    },
+                    dx,
+                );
+            };
+            if t > 0.0 {
+                solver.integrate(f, 0.0, t, &mut x).unwrap();
+            }
+            x
+        };
+        let h = 1e-4;
+        let states = [
+            at(0.0, &mut solver),
+            at(h, &mut solver),
+            at(2.0 * h, &mut solver),
+        ];
+        let roads: Vec<[f64; 2]> = (0..3)
+            .map(|i| [a[0] + r[0] * h * i as f64, a[1] + r[1] * h * i as f64])
+            .collect();
+        let outputs = [
+            RollOutput::Roll,
+            RollOutput::RollRate,
+            RollOutput::RollAcceleration,
+            RollOutput::SuspensionMoment(FRONT),
+            RollOutput::PassengerLateral,
+            RollOutput::PassengerVertical,
+            RollOutput::PassengerLateralSpecificForce,
+        ];
+        for o in outputs {
+            let y: Vec<f64> = (0..3)
+                .map(|i| {
+                    car.output(
+                        o,
+                        0.0,
+                        &states[i],
+                        &Road {
+                            value: &roads[i],
+                            slope: &r,
+                        },
+                    )
+                })
+                .collect();
+            let mid = Road {
+                value: &roads[1],
+                slope: &r,
+            };
+            let d1 = car.output_derivative(o, 1, 0.0, &states[1], &mid).unwrap();
+            let d2 = car.output_derivative(o, 2, 0.0, &states[1], &mid).unwrap();
+            let fd1 = (y[2] - y[0]) / (2.0 * h);
+            let fd2 = (y[2] - 2.0 * y[1] + y[0]) / (h * h);
+            assert!(
+                close(d1, fd1, 1e-5 * d1.abs().max(1.0)),
+                "{o:?}: {d1} vs {fd1}"
+            );
+            assert!(
+                close(d2, fd2, 1e-3 * d2.abs().max(1.0)),
+                "{o:?}: {d2} vs {fd2}"
+            );
+        }
+    }
+}
