@@ -1,4 +1,6 @@
 //! The Dormand-Prince 5(4) integrator (see the module documentation of `integrate`).
+// Stage arithmetic indexes several parallel vectors by component: plain index loops read best.
+#![allow(clippy::needless_range_loop)]
 
 use super::control::{Controller, Tolerances};
 use super::tableau::{A, C, D, E};

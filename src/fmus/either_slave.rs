@@ -1,0 +1,79 @@
+//! A slave that is one of two implementations of the same model description, chosen from the
+//! parameter values at configuration (Roll3DOF: exact linear stepping when the mass matrix is
+//! positive definite, the ODE path otherwise).
+
+use std::marker::PhantomData;
+
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::{Inputs, Slave, Values};
+
+/// Chooses the implementation for the current values.
+pub trait Choice: 'static {
+    /// True for the first implementation.
+    fn first(values: &Values) -> bool;
+}
+
+pub enum EitherSlave<A: Slave, B: Slave, C: Choice> {
+    First(A, PhantomData<C>),
+    Second(B),
+}
+
+macro_rules! both {
+    ($self:expr, $s:ident => $e:expr) => {
+        match $self {
+            EitherSlave::First($s, _) => $e,
+            EitherSlave::Second($s) => $e,
+        }
+    };
+}
+
+impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
+    fn description() -> &'static ModelDescription {
+        debug_assert!(std::ptr::eq(A::description(), B::description()));
+        A::description()
+    }
+
+    fn rate_inputs() -> &'static [(u32, u32)] {
+        A::rate_inputs()
+    }
+
+    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
+        if C::first(values) {
+            Ok(EitherSlave::First(
+                A::configure(values, tolerance)?,
+                PhantomData,
+            ))
+        } else {
+            Ok(EitherSlave::Second(B::configure(values, tolerance)?))
+        }
+    }
+
+    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
+        both!(self, s => s.calculated_parameters())
+    }
+
+    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
+        both!(self, s => s.evaluate(vr, inputs))
+    }
+
+    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        both!(self, s => s.step(dt, inputs))
+    }
+
+    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
+        both!(self, s => s.output_derivative(vr, order, inputs))
+    }
+
+    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
+        both!(self, s => s.partial_derivative(unknown, known, inputs))
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        both!(self, s => s.save_state())
+    }
+
+    /// The variant is fixed by the values, which a restored state shares.
+    fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
+        both!(self, s => s.restore_state(state))
+    }
+}

@@ -1,0 +1,158 @@
+//! Roll3DOF: Eq. 26.127 (modelDescription/Roll3DOF.xml). Exact linear stepping when both
+//! unsprung roll inertias are positive; with one of them zero (Eq. 26.128, the default of
+//! Example 26.12) the first-order model of `models::roll::three_dof` on the ODE slave.
+
+use super::either_slave::Choice;
+use super::linear_slave::{LinearBinding, LinearSetup};
+use super::ode_slave::{OdeBinding, OdeSetup};
+use super::roll_1dof::{body, calculated, ROAD};
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::Values;
+use crate::generated::Roll3DOF::{vr, DESCRIPTION};
+use crate::models::roll::{Roll3Dof, Roll3DofOutput as O, TireRoll};
+
+fn model(v: &Values) -> Result<Roll3Dof, String> {
+    let tire = |p, c, t, j| TireRoll {
+        tire_stiffness: v.get(p),
+        tire_damping: v.get(c),
+        track: v.get(t),
+        unsprung_roll_inertia: v.get(j),
+    };
+    let car = Roll3Dof {
+        body: body(v),
+        tires: [
+            tire(
+                vr::FRONT_TIRE_STIFFNESS,
+                vr::FRONT_TIRE_DAMPING,
+                vr::FRONT_TRACK,
+                vr::FRONT_UNSPRUNG_ROLL_INERTIA,
+            ),
+            tire(
+                vr::REAR_TIRE_STIFFNESS,
+                vr::REAR_TIRE_DAMPING,
+                vr::REAR_TRACK,
+                vr::REAR_UNSPRUNG_ROLL_INERTIA,
+            ),
+        ],
+    };
+    car.validate()?;
+    Ok(car)
+}
+
+/// (value reference, output) of every output but the states.
+const OUTPUTS: [(u32, O); 10] = [
+    (vr::BODY_ROLL_ACCELERATION, O::RollAcceleration),
+    (vr::SUSPENSION_FRONT_MOMENT, O::SuspensionMoment(0)),
+    (vr::SUSPENSION_REAR_MOMENT, O::SuspensionMoment(1)),
+    (vr::TIRE_FRONT_MOMENT, O::TireMoment(0)),
+    (vr::TIRE_REAR_MOMENT, O::TireMoment(1)),
+    (vr::PASSENGER_LATERAL_ACCELERATION, O::PassengerLateral),
+    (vr::PASSENGER_VERTICAL_ACCELERATION, O::PassengerVertical),
+    (
+        vr::PASSENGER_LATERAL_SPECIFIC_FORCE,
+        O::PassengerLateralSpecificForce,
+    ),
+    (vr::WHEEL_FRONT_ROLL, O::WheelRoll(0)),
+    (vr::WHEEL_REAR_ROLL, O::WheelRoll(1)),
+];
+
+fn all_calculated(car: &Roll3Dof) -> Vec<(u32, f64)> {
+    let mut c = calculated(&car.body);
+    // Eq. 26.122 with the tires in series replaces the suspension-only gain.
+    c.retain(|(v, _)| *v != vr::ROLL_GAIN_ON_SLOPE);
+    c.extend([
+        (vr::ROLL_GAIN_ON_SLOPE, car.roll_gain_on_slope()),
+        (vr::FRONT_TIRE_ROLL_STIFFNESS, car.tires[0].roll_stiffness()),
+        (vr::REAR_TIRE_ROLL_STIFFNESS, car.tires[1].roll_stiffness()),
+        (vr::FRONT_TIRE_ROLL_DAMPING, car.tires[0].roll_damping()),
+        (vr::REAR_TIRE_ROLL_DAMPING, car.tires[1].roll_damping()),
+        (
+            vr::STABILITY_MARGIN_WITH_TIRES,
+            car.stability_margin_with_tires(),
+        ),
+        (
+            vr::ROLL_FREQUENCY_WITH_TIRES,
+            car.roll_frequency_with_tires(),
+        ),
+    ]);
+    c
+}
+
+/// Exact linear stepping of Eq. 26.127 (both unsprung inertias > 0).
+pub struct Roll3DofLinearFmu;
+
+impl LinearBinding for Roll3DofLinearFmu {
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &ROAD
+    }
+
+    fn build(v: &Values) -> Result<LinearSetup, String> {
+        let car = model(v)?;
+        let mut setup = LinearSetup::new(car.system())
+            .state(0, vr::BODY_ROLL, vr::BODY_ROLL_RATE, v)
+            .state(1, vr::WHEEL_FRONT_ROLL, vr::WHEEL_FRONT_ROLL_RATE, v)
+            .state(2, vr::WHEEL_REAR_ROLL, vr::WHEEL_REAR_ROLL_RATE, v);
+        for (vr, o) in OUTPUTS
+            .iter()
+            .filter(|(_, o)| !matches!(o, O::WheelRoll(_)))
+        {
+            setup = setup.output(*vr, car.observation(*o));
+        }
+        for (vr, value) in all_calculated(&car) {
+            setup = setup.calculated(vr, value);
+        }
+        Ok(setup)
+    }
+}
+
+/// The first-order model (some unsprung inertia zero, Eq. 26.128).
+pub struct Roll3DofReducedFmu;
+
+impl OdeBinding for Roll3DofReducedFmu {
+    type Model = Roll3Dof;
+
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &ROAD
+    }
+
+    fn build(v: &Values) -> Result<OdeSetup<Roll3Dof>, String> {
+        let car = model(v)?;
+        let phi = [vr::BODY_ROLL, vr::WHEEL_FRONT_ROLL, vr::WHEEL_REAR_ROLL].map(|r| v.get(r));
+        let rate = [
+            vr::BODY_ROLL_RATE,
+            vr::WHEEL_FRONT_ROLL_RATE,
+            vr::WHEEL_REAR_ROLL_RATE,
+        ]
+        .map(|r| v.get(r));
+        let alpha = [v.get(vr::ROAD_FRONT_ALPHA), v.get(vr::ROAD_REAR_ALPHA)];
+        let mut setup = OdeSetup::new(car, car.state_from(phi, rate, alpha))
+            .output(vr::BODY_ROLL, O::Roll)
+            .output(vr::BODY_ROLL_RATE, O::RollRate)
+            .output(vr::WHEEL_FRONT_ROLL_RATE, O::WheelRollRate(0))
+            .output(vr::WHEEL_REAR_ROLL_RATE, O::WheelRollRate(1));
+        for (vr, o) in OUTPUTS {
+            setup = setup.output(vr, o);
+        }
+        for (vr, value) in all_calculated(&car) {
+            setup = setup.calculated(vr, value);
+        }
+        Ok(setup)
+    }
+}
+
+/// Linear when both unsprung roll inertias are positive.
+pub struct HasUnsprungInertia;
+
+impl Choice for HasUnsprungInertia {
+    fn first(v: &Values) -> bool {
+        v.get(vr::FRONT_UNSPRUNG_ROLL_INERTIA) > 0.0 && v.get(vr::REAR_UNSPRUNG_ROLL_INERTIA) > 0.0
+    }
+}
