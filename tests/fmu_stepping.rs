@@ -153,7 +153,7 @@ fn one_large_step_equals_a_thousand_small_ones() {
         let many = ramp_run(model, 1000);
         let scale = many.iter().fold(1e-3, |m: f64, v| m.max(v.abs()));
         // exact stepping: round-off only; error-controlled integration: its tolerance
-        let tolerance = if NONLINEAR.contains(&model) {
+        let tolerance = if INTEGRATED.contains(&model) {
             1e-6
         } else {
             1e-10

@@ -85,6 +85,18 @@ class Slave:
 from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE  # noqa: E402
 
 
+# FMUs that, with their default parameters, are integrated by the error-controlled method
+# (Roll1DOF: sin(phi) of Eq. 26.119; Roll3DOF: massless axles, Eq. 26.128) rather than stepped
+# exactly: step-size independence holds to the integration tolerance (1e-8 by default), not to
+# round-off. Mirrors INTEGRATED in tests/common/mod.rs.
+INTEGRATED = {"Roll1DOF", "Roll3DOF"}
+
+
+def step_independence(model_identifier):
+    """Relative agreement expected between runs that differ only in the communication step."""
+    return 1e-6 if model_identifier in INTEGRATED else 1e-10
+
+
 def model_identifiers():
     """modelIdentifier of every packaged FMU (file stem of target/fmu/*.fmu)."""
     return [pathlib.Path(p).stem for p in all_fmus()]

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import master
-from conftest import Slave, model_identifiers
+from conftest import INTEGRATED, Slave, model_identifiers
 from fmu_info import Info
 from test_fmu_state import drive
 
@@ -65,10 +65,12 @@ def moving(model_identifier):
 
 
 def kinematic_triples(info):
-    """(x.z, x.v, x.a) output names, e.g. body.z, body.v, body.a."""
+    """(position, velocity, acceleration) output names: body.z, body.v, body.a, or angles
+    named x, x_rate, x_acceleration (body.roll, body.roll_rate, body.roll_acceleration)."""
     names = set(info.outputs)
-    return [(z, z[:-1] + "v", z[:-1] + "a") for z in info.outputs
-            if z.endswith(".z") and {z[:-1] + "v", z[:-1] + "a"} <= names]
+    linear = [(z, z[:-1] + "v", z[:-1] + "a") for z in info.outputs if z.endswith(".z")]
+    angular = [(x, x + "_rate", x + "_acceleration") for x in info.outputs]
+    return [t for t in linear + angular if {t[1], t[2]} <= names]
 
 
 @pytest.mark.parametrize("model_identifier", model_identifiers())
@@ -81,13 +83,16 @@ def test_output_derivatives_are_velocity_and_acceleration(model_identifier, by_d
                 slave.fmu.setRealInputDerivatives([slave.vr[h]], [1], [0.7])
         triples = kinematic_triples(info)
         assert triples
+        # exact for linear and analytic models; integrated models without analytic output
+        # derivatives use central differences along the flow (~1e-6, src/fmus/ode_slave.rs)
+        rel = 1e-5 if model_identifier in INTEGRATED else 1e-12
         for z, v, a in triples:
             vz, av = slave.vr[z], slave.vr[v]
             dz, dv, ddz = slave.fmu.getRealOutputDerivatives([vz, av, vz], [1, 1, 2])
             vel, acc = slave.get(v, a)
-            assert dz == pytest.approx(vel, rel=1e-12, abs=1e-15)
-            assert dv == pytest.approx(acc, rel=1e-12, abs=1e-15)
-            assert ddz == pytest.approx(acc, rel=1e-12, abs=1e-15)
+            assert dz == pytest.approx(vel, rel=rel, abs=1e-15)
+            assert dv == pytest.approx(acc, rel=rel, abs=1e-15)
+            assert ddz == pytest.approx(acc, rel=rel, abs=1e-15)
     finally:
         slave.close()
 

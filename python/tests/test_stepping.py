@@ -5,7 +5,7 @@ import pytest
 from fmpy.fmi2 import fmi2LastSuccessfulTime, fmi2Terminated
 
 import master
-from conftest import Slave, model_identifiers
+from conftest import Slave, model_identifiers, step_independence
 from fmu_info import Info
 
 
@@ -26,20 +26,26 @@ def simulate(model_identifier, dt, mode, outputs=None, t_end=1.0, roads=None):
 def test_coarse_steps_equal_fine_steps_for_kinked_road(model_identifier, mode):
     # Kinks at multiples of 0.05 s lie on both grids: the road is a line over every step, so
     # both runs are the exact solution; they differ by round-off only (1e-10 of each
-    # output's peak allows ~1e4 steps of 1e-14 error growth).
+    # output's peak allows ~1e4 steps of 1e-14 error growth), or by the integration
+    # tolerance for the integrated FMUs.
     _, coarse = simulate(model_identifier, 1e-2, mode)
     _, fine = simulate(model_identifier, 1e-4, mode)
     fine = fine[::100]
     peak = np.max(np.abs(fine), axis=0)
-    assert np.all(peak > 0)
-    assert np.all(np.abs(coarse - fine) <= 1e-10 * peak)
+    # the road moves every state (an output that stays 0, e.g. the vertical acceleration of a
+    # passenger on the symmetry plane, must then be 0 in both runs)
+    states = [Info(model_identifier).outputs.index(n) for n in Info(model_identifier).state_outputs()]
+    assert np.all(peak[states] > 0)
+    assert np.all(np.abs(coarse - fine) <= step_independence(model_identifier) * peak)
 
 
 @pytest.mark.parametrize("model_identifier", model_identifiers())
 def test_height_only_master_converges_linearly(model_identifier):
     # Holding h over each step (h_dot left 0) delays the road by dt/2 on average: the states
     # converge to the continuous-road solution with an O(dt) error, halving with dt (ratio
-    # 1.7..2.3). Reference: the exact run with input derivatives (previous test).
+    # 1.7..2.3). Reference: the exact run with input derivatives (previous test). The first
+    # error is at most 20 % of the peak (a massless axle's roll rate follows the held slope
+    # instantly, Roll3DOF).
     states = Info(model_identifier).state_outputs()
     errors = []
     for dt in (1e-3, 5e-4, 2.5e-4):
@@ -48,7 +54,7 @@ def test_height_only_master_converges_linearly(model_identifier):
         stride = int(round(1e-3 / dt))
         errors.append(np.max(np.abs(held - exact)[::stride], axis=0) / np.max(np.abs(exact), axis=0))
     errors = np.array(errors)
-    assert np.all(errors[0] < 0.1), errors
+    assert np.all(errors[0] < 0.2), errors
     ratios = errors[:-1] / errors[1:]
     assert np.all((ratios > 1.7) & (ratios < 2.3)), ratios
 
@@ -66,8 +72,10 @@ def test_one_big_step_equals_thousand_small_steps(model_identifier, mode):
     # A ramp is one line: 1 step of 1 s and 1000 of 1 ms are both exact, so the states
     # (displacements and velocities) agree to 1e-10 relative. (Outputs such as the
     # suspension deflection are small differences of states and lose digits to cancellation.)
+    # Integrated FMUs: to their tolerance.
     big, small = ramp_run(model_identifier, 1, mode), ramp_run(model_identifier, 1000, mode)
-    assert np.all(np.abs(big - small) <= 1e-10 * np.maximum(np.abs(small), 1e-300)), (big, small)
+    tolerance = step_independence(model_identifier)
+    assert np.all(np.abs(big - small) <= tolerance * np.maximum(np.abs(small), 1e-300)), (big, small)
     assert np.all(small != 0)
 
 

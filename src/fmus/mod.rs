@@ -1,18 +1,33 @@
 //! Per-model bindings between the physics (`models`) and the generic FMI layer (`fmi2`): which
 //! variable is which parameter, state or observation. One small file per FMU.
+//!
+//! Adapters, one per kind of model: `linear_slave` (exact stepping), `ode_slave`
+//! (error-controlled integration), `either_slave` (one of two, chosen from the parameters).
 
+pub mod either_slave;
 pub mod linear_slave;
+pub mod ode_slave;
+
 pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
-
-pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
-
-/// The slave types exported by the cdylib crates in `fmus/`.
-pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
-pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
 pub mod quarter_car_3dof;
 pub mod quarter_car_absorber;
 pub mod quarter_car_tire;
+pub mod roll_1dof;
+pub mod roll_3dof;
+
+pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
+use ode_slave::OdeSlave;
+
+// The slave types exported by the cdylib crates in `fmus/`.
+pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
+pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
 pub type QuarterCar3DOF = LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>;
 pub type QuarterCarAbsorber = LinearSlave<quarter_car_absorber::QuarterCarAbsorberFmu>;
 pub type QuarterCarTire = LinearSlave<quarter_car_tire::QuarterCarTireFmu>;
+pub type Roll1DOF = OdeSlave<roll_1dof::Roll1DofFmu>;
+pub type Roll3DOF = either_slave::EitherSlave<
+    LinearSlave<roll_3dof::Roll3DofLinearFmu>,
+    OdeSlave<roll_3dof::Roll3DofReducedFmu>,
+    roll_3dof::HasUnsprungInertia,
+>;

@@ -8,8 +8,9 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
-/// Models integrated by an error-controlled method rather than the exact linear step.
-pub const NONLINEAR: &[&str] = &["Roll1DOF"];
+/// Models that, with their default parameters, are integrated by an error-controlled method
+/// rather than the exact linear step (Roll3DOF: massless axles, the first-order Eq. 26.128).
+pub const INTEGRATED: &[&str] = &["Roll1DOF", "Roll3DOF"];
 
 pub fn fmu_path(model_identifier: &str) -> PathBuf {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
