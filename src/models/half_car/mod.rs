@@ -9,9 +9,11 @@
 pub mod body;
 pub mod four_dof;
 pub mod modes;
+pub mod summary;
 pub mod two_dof;
 
 pub use body::{AxleSuspension, PitchBody};
-pub use four_dof::HalfCar4Dof;
+pub use four_dof::{Axle, HalfCar4Dof};
 pub use modes::{BodyModes, OlleyCriteria};
+pub use summary::HalfCarSummary;
 pub use two_dof::{HalfCar2Dof, Interconnection};

@@ -1,0 +1,266 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Source of truth for the HalfCarPitch4DOF FMU's variables (see QuarterCar2DOF.xml for the conventions).
+     Sign conventions (Eq. 26.67): theta positive when the rear rises, Z_A = Z_s - a theta at the
+     front axle, Z_B = Z_s + b theta at the rear; x positions are ahead of the centre of mass. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="HalfCarPitch4DOF"
+  guid="@GUID@"
+  description="Half-car heave and pitch with the two unsprung masses and tire compliance (Eq. 26.112; errata: unsprung masses per axle, tire stiffness and damping per tire entering as 2P, 2c_p). Inputs: road height and velocity under the front and rear axle; the master supplies the rear input delayed by l/V. Defaults: Example 26.10."
+  author="ride-comfort FMU project"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  variableNamingConvention="structured">
+  <DefaultExperiment startTime="0" stopTime="3" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="road.front.h" valueReference="0" causality="input" variability="continuous" description="h_A: road height under the front axle (Eqs. 26.66, 26.112). Linear over a step with slope road.front.h_dot, or the derivative set by fmi2SetRealInputDerivatives">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.front.h_dot" valueReference="1" causality="input" variability="continuous" description="dh_A/dt: road vertical velocity under the front axle, the slope of road.front.h over the next step (ignored when an input derivative of road.front.h was set)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.rear.h" valueReference="2" causality="input" variability="continuous" description="h_B: road height under the rear axle. The master supplies the front profile delayed by tau = l/V (Eq. 26.95; errata Eq. 26.96: h_B(t) = h_A(t - tau)). Linear over a step with slope road.rear.h_dot, or the derivative set by fmi2SetRealInputDerivatives">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.rear.h_dot" valueReference="3" causality="input" variability="continuous" description="dh_B/dt: road vertical velocity under the rear axle (delayed by l/V like road.rear.h), the slope of road.rear.h over the next step (ignored when an input derivative of road.rear.h was set)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sprung_mass" valueReference="10" causality="parameter" variability="fixed" description="m_s: whole sprung mass (Eq. 26.66)">
+      <Real unit="kg" min="0" start="1080"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_inertia" valueReference="11" causality="parameter" variability="fixed" description="J_y: pitch moment of inertia of the sprung mass about its centre of mass (Eq. 26.66)">
+      <Real unit="kg.m2" min="0" start="1480"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.axle_distance" valueReference="12" causality="parameter" variability="fixed" description="a: distance of the front axle ahead of the centre of mass (Eq. 26.66)">
+      <Real unit="m" min="0" start="1.064"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.axle_distance" valueReference="13" causality="parameter" variability="fixed" description="b: distance of the rear axle behind the centre of mass (Eq. 26.66); wheelbase l = a + b">
+      <Real unit="m" min="0" start="1.596"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.spring_stiffness" valueReference="14" causality="parameter" variability="fixed" description="K_1: stiffness of the front suspension, whole axle (twice one spring, section 26.5.1)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="45000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.spring_stiffness" valueReference="15" causality="parameter" variability="fixed" description="K_2: stiffness of the rear suspension, whole axle">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="38000"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.damping_coefficient" valueReference="16" causality="parameter" variability="fixed" description="c_1: damping of the front suspension, whole axle; default sqrt(K_1 m_1/2) = 3818 N s/m (Eq. 26.89, printed 3,820)">
+      <Real unit="N.s/m" min="0" start="3818.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.damping_coefficient" valueReference="17" causality="parameter" variability="fixed" description="c_2: damping of the rear suspension, whole axle; default sqrt(K_2 m_2/2) = 2865 N s/m (Eq. 26.89)">
+      <Real unit="N.s/m" min="0" start="2865.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.position" valueReference="18" causality="parameter" variability="fixed" description="x_seat: longitudinal position of the passenger seat ahead of the centre of mass (negative behind it), where seat.a is taken (Remark 26.10)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.unsprung_mass" valueReference="20" causality="parameter" variability="fixed" description="m_1: unsprung mass of the whole front axle (Eq. 26.112; errata Ex. 26.10: 65 kg per axle)">
+      <Real unit="kg" min="0" start="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.unsprung_mass" valueReference="21" causality="parameter" variability="fixed" description="m_2: unsprung mass of the whole rear axle">
+      <Real unit="kg" min="0" start="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire_stiffness" valueReference="22" causality="parameter" variability="fixed" description="P_1: radial stiffness of one front tire; enters Eq. 26.112 as 2 P_1 (errata Ex. 26.10)">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="125000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire_stiffness" valueReference="23" causality="parameter" variability="fixed" description="P_2: radial stiffness of one rear tire; enters Eq. 26.112 as 2 P_2">
+      <Real unit="N/m" displayUnit="kN/m" min="0" start="125000"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire_damping" valueReference="24" causality="parameter" variability="fixed" description="c_p1: damping of one front tire; enters Eq. 26.112 as 2 c_p1">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire_damping" valueReference="25" causality="parameter" variability="fixed" description="c_p2: damping of one rear tire; enters Eq. 26.112 as 2 c_p2">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="30" causality="output" variability="continuous" initial="exact" description="Z_s: heave of the centre of mass from static equilibrium (Eq. 26.66); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="31" causality="output" variability="continuous" initial="exact" description="dZ_s/dt: heave velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="32" causality="output" variability="continuous" initial="calculated" description="d2Z_s/dt2: heave acceleration of the centre of mass">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="33" causality="output" variability="continuous" initial="exact" description="theta: pitch angle, positive when the rear rises (nose down), Eq. 26.67; state, start value = initial condition">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch_rate" valueReference="34" causality="output" variability="continuous" initial="exact" description="dtheta/dt: pitch angular velocity; state, start value = initial condition">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch_acceleration" valueReference="35" causality="output" variability="continuous" initial="calculated" description="d2theta/dt2: pitch angular acceleration">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.front.z" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Z_A = Z_s - a theta: vertical displacement of the body at the front axle (Eq. 26.67)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.front.v" valueReference="37" causality="output" variability="continuous" initial="calculated" description="dZ_A/dt: vertical velocity of the body at the front axle">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.front.a" valueReference="38" causality="output" variability="continuous" initial="calculated" description="d2Z_A/dt2: vertical acceleration of the body at the front axle">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rear.z" valueReference="39" causality="output" variability="continuous" initial="calculated" description="Z_B = Z_s + b theta: vertical displacement of the body at the rear axle (Eq. 26.67)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rear.v" valueReference="40" causality="output" variability="continuous" initial="calculated" description="dZ_B/dt: vertical velocity of the body at the rear axle">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rear.a" valueReference="41" causality="output" variability="continuous" initial="calculated" description="d2Z_B/dt2: vertical acceleration of the body at the rear axle">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.a" valueReference="42" causality="output" variability="continuous" initial="calculated" description="d2Z_s/dt2 - x_seat d2theta/dt2: vertical acceleration at the passenger seat (Remark 26.10)">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.front.z" valueReference="43" causality="output" variability="continuous" initial="exact" description="Z_1: front unsprung-mass displacement from static equilibrium (Eq. 26.112); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.front.v" valueReference="44" causality="output" variability="continuous" initial="exact" description="dZ_1/dt: front unsprung-mass velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.front.a" valueReference="45" causality="output" variability="continuous" initial="calculated" description="d2Z_1/dt2: front unsprung-mass acceleration">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.rear.z" valueReference="46" causality="output" variability="continuous" initial="exact" description="Z_2: rear unsprung-mass displacement from static equilibrium (Eq. 26.112); state, start value = initial condition">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.rear.v" valueReference="47" causality="output" variability="continuous" initial="exact" description="dZ_2/dt: rear unsprung-mass velocity; state, start value = initial condition">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.rear.a" valueReference="48" causality="output" variability="continuous" initial="calculated" description="d2Z_2/dt2: rear unsprung-mass acceleration">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.deflection" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Z_1 - Z_A: front suspension deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.deflection_rate" valueReference="51" causality="output" variability="continuous" initial="calculated" description="dZ_1/dt - dZ_A/dt: front suspension deflection rate, positive in compression">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.force" valueReference="52" causality="output" variability="continuous" initial="calculated" description="K_1 (Z_1 - Z_A) + c_1 (dZ_1/dt - dZ_A/dt): front suspension force, positive in compression (Eq. 26.112)">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.deflection" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Z_2 - Z_B: rear suspension deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.deflection_rate" valueReference="54" causality="output" variability="continuous" initial="calculated" description="dZ_2/dt - dZ_B/dt: rear suspension deflection rate, positive in compression">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.force" valueReference="55" causality="output" variability="continuous" initial="calculated" description="K_2 (Z_2 - Z_B) + c_2 (dZ_2/dt - dZ_B/dt): rear suspension force, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.deflection" valueReference="56" causality="output" variability="continuous" initial="calculated" description="h_A - Z_1: front tire deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.force" valueReference="57" causality="output" variability="continuous" initial="calculated" description="2 P_1 (h_A - Z_1) + 2 c_p1 (dh_A/dt - dZ_1/dt): dynamic load of the two front tires, positive in compression (Eq. 26.112)">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.deflection" valueReference="58" causality="output" variability="continuous" initial="calculated" description="h_B - Z_2: rear tire deflection, positive in compression">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.force" valueReference="59" causality="output" variability="continuous" initial="calculated" description="2 P_2 (h_B - Z_2) + 2 c_p2 (dh_B/dt - dZ_2/dt): dynamic load of the two rear tires, positive in compression">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelbase" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="l = a + b">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="radius_of_gyration" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="r_y = sqrt(J_y/m_s): pitch radius of gyration (Eq. 26.77)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dynamic_index" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="I_d = r_y^2/(a b) (Eq. 26.69); 1 uncouples the axles into two quarter-cars">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.mass_share" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="m_1 = m_s b/l: sprung mass carried by the front axle (Eq. 26.78)">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.mass_share" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="m_2 = m_s a/l: sprung mass carried by the rear axle (Eq. 26.78)">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.quarter_car_frequency" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="sqrt(K_1/m_1)/(2 pi): front split quarter-car frequency (Eqs. 26.74, 26.79), rigid tires">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.quarter_car_frequency" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="sqrt(K_2/m_2)/(2 pi): rear split quarter-car frequency (Eqs. 26.74, 26.79), rigid tires">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_center_distance" valueReference="77" causality="calculatedParameter" variability="fixed" initial="calculated" description="d = (a K_1 - b K_2)/(K_1 + K_2): pitch centre ahead of the centre of mass (Eq. 26.83)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_1" valueReference="78" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_1: lowest undamped natural frequency, det(K - w^2 M) = 0 with Eq. 26.112">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_2" valueReference="79" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_2: second undamped natural frequency">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_3" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_3: third undamped natural frequency (a wheel-hop mode)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="natural_frequency_4" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="f_4: fourth undamped natural frequency (a wheel-hop mode)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.wheel_hop_frequency" valueReference="92" causality="calculatedParameter" variability="fixed" initial="calculated" description="undamped frequency of the wheel-hop mode with the larger front share of unsprung kinetic energy">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.wheel_hop_frequency" valueReference="93" causality="calculatedParameter" variability="fixed" initial="calculated" description="undamped frequency of the other wheel-hop mode">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="bounce_frequency" valueReference="80" causality="calculatedParameter" variability="fixed" initial="calculated" description="undamped frequency of the mainly-bounce body mode: of the two lowest modes, the one with the larger heave share m_s Z_s^2/(m_s Z_s^2 + J_y theta^2)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_frequency" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="undamped frequency of the other of the two lowest (body) modes, mainly pitch">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="bounce_node_position" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="node of the bounce mode ahead of the centre of mass, x = Z_s/theta of the mode shape (very large for pure heave, a K_1 = b K_2, Eq. 26.75)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_node_position" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="node of the pitch mode ahead of the centre of mass, x = Z_s/theta of the mode shape (0 for pitch about the centre of mass)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.front_to_rear_frequency_ratio" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="front/rear split quarter-car frequency ratio (Olley rule 1, section 26.5.3: front softer, ratio below 1)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.bounce_to_pitch_frequency_ratio" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="bounce/pitch frequency ratio (Olley rule 2: below 1.2, frequencies close)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.front_below_rear" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Olley rule 1: front quarter-car frequency below the rear one">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.bounce_below_1_2_pitch" valueReference="87" causality="calculatedParameter" variability="fixed" initial="calculated" description="Olley rule 2: bounce frequency less than 1.2 times the pitch frequency">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.bounce_below_1_3_hz" valueReference="88" causality="calculatedParameter" variability="fixed" initial="calculated" description="Olley rule 3: bounce frequency not above 1.3 Hz">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="olley.pitch_below_1_3_hz" valueReference="89" causality="calculatedParameter" variability="fixed" initial="calculated" description="Olley rule 3: pitch frequency not above 1.3 Hz">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown name="body.z" dependencies=""/>
+      <Unknown name="body.v" dependencies=""/>
+      <Unknown name="body.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.pitch" dependencies=""/>
+      <Unknown name="body.pitch_rate" dependencies=""/>
+      <Unknown name="body.pitch_acceleration" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.front.z" dependencies=""/>
+      <Unknown name="body.front.v" dependencies=""/>
+      <Unknown name="body.front.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.rear.z" dependencies=""/>
+      <Unknown name="body.rear.v" dependencies=""/>
+      <Unknown name="body.rear.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="seat.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="wheel.front.z" dependencies=""/>
+      <Unknown name="wheel.front.v" dependencies="road.front.h"/>
+      <Unknown name="wheel.front.a" dependencies="road.front.h road.front.h_dot"/>
+      <Unknown name="wheel.rear.z" dependencies=""/>
+      <Unknown name="wheel.rear.v" dependencies="road.rear.h"/>
+      <Unknown name="wheel.rear.a" dependencies="road.rear.h road.rear.h_dot"/>
+      <Unknown name="suspension.front.deflection" dependencies=""/>
+      <Unknown name="suspension.front.deflection_rate" dependencies="road.front.h"/>
+      <Unknown name="suspension.front.force" dependencies="road.front.h"/>
+      <Unknown name="suspension.rear.deflection" dependencies=""/>
+      <Unknown name="suspension.rear.deflection_rate" dependencies="road.rear.h"/>
+      <Unknown name="suspension.rear.force" dependencies="road.rear.h"/>
+      <Unknown name="tire.front.deflection" dependencies="road.front.h"/>
+      <Unknown name="tire.front.force" dependencies="road.front.h road.front.h_dot"/>
+      <Unknown name="tire.rear.deflection" dependencies="road.rear.h"/>
+      <Unknown name="tire.rear.force" dependencies="road.rear.h road.rear.h_dot"/>
+    </Outputs>
+  </ModelStructure>
+</fmiModelDescription>

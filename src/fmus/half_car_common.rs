@@ -1,0 +1,71 @@
+//! What the two half-car bindings share: the body and suspension parameters and the calculated
+//! parameters of sections 26.5.1-26.5.3, for either FMU's generated `vr` module.
+
+/// `PitchBody`, front and rear `AxleSuspension` from the values, by the common variable names.
+macro_rules! half_car_parameters {
+    ($vr:ident, $v:expr) => {{
+        use crate::models::half_car::{AxleSuspension, PitchBody};
+        let body = PitchBody {
+            sprung_mass: $v.get($vr::SPRUNG_MASS),
+            pitch_inertia: $v.get($vr::PITCH_INERTIA),
+            front_distance: $v.get($vr::FRONT_AXLE_DISTANCE),
+            rear_distance: $v.get($vr::REAR_AXLE_DISTANCE),
+        };
+        let front = AxleSuspension {
+            spring_stiffness: $v.get($vr::FRONT_SPRING_STIFFNESS),
+            damping_coefficient: $v.get($vr::FRONT_DAMPING_COEFFICIENT),
+        };
+        let rear = AxleSuspension {
+            spring_stiffness: $v.get($vr::REAR_SPRING_STIFFNESS),
+            damping_coefficient: $v.get($vr::REAR_DAMPING_COEFFICIENT),
+        };
+        (body, front, rear)
+    }};
+}
+
+/// Adds the calculated parameters of a `HalfCarSummary` to a `LinearSetup`.
+macro_rules! half_car_calculated {
+    ($vr:ident, $setup:expr, $s:expr) => {{
+        use crate::models::checks::hz;
+        let s = &$s;
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        $setup
+            .calculated($vr::WHEELBASE, s.wheelbase)
+            .calculated($vr::RADIUS_OF_GYRATION, s.radius_of_gyration)
+            .calculated($vr::DYNAMIC_INDEX, s.dynamic_index)
+            .calculated($vr::FRONT_MASS_SHARE, s.front_mass_share)
+            .calculated($vr::REAR_MASS_SHARE, s.rear_mass_share)
+            .calculated($vr::FRONT_QUARTER_CAR_FREQUENCY, hz(s.front_quarter_car))
+            .calculated($vr::REAR_QUARTER_CAR_FREQUENCY, hz(s.rear_quarter_car))
+            .calculated($vr::PITCH_CENTER_DISTANCE, s.pitch_center_distance)
+            .calculated($vr::NATURAL_FREQUENCY_1, hz(s.natural_frequencies[0]))
+            .calculated($vr::NATURAL_FREQUENCY_2, hz(s.natural_frequencies[1]))
+            .calculated($vr::BOUNCE_FREQUENCY, hz(s.modes.bounce_frequency))
+            .calculated($vr::PITCH_FREQUENCY, hz(s.modes.pitch_frequency))
+            .calculated($vr::BOUNCE_NODE_POSITION, s.modes.bounce_node())
+            .calculated($vr::PITCH_NODE_POSITION, s.modes.pitch_node())
+            .calculated(
+                $vr::OLLEY_FRONT_TO_REAR_FREQUENCY_RATIO,
+                s.olley.front_to_rear_frequency_ratio,
+            )
+            .calculated(
+                $vr::OLLEY_BOUNCE_TO_PITCH_FREQUENCY_RATIO,
+                s.olley.bounce_to_pitch_frequency_ratio,
+            )
+            .calculated($vr::OLLEY_FRONT_BELOW_REAR, flag(s.olley.front_below_rear))
+            .calculated(
+                $vr::OLLEY_BOUNCE_BELOW_1_2_PITCH,
+                flag(s.olley.bounce_below_1_2_pitch),
+            )
+            .calculated(
+                $vr::OLLEY_BOUNCE_BELOW_1_3_HZ,
+                flag(s.olley.bounce_below_1_3_hz),
+            )
+            .calculated(
+                $vr::OLLEY_PITCH_BELOW_1_3_HZ,
+                flag(s.olley.pitch_below_1_3_hz),
+            )
+    }};
+}
+
+pub(crate) use {half_car_calculated, half_car_parameters};
