@@ -427,3 +427,24 @@ def test_declared_dependencies_are_exact(ident, params):
                 assert (d != 0.0) == (name in declared), (out.variable.name, name, d)
     finally:
         s.close()
+
+
+@pytest.mark.parametrize("ident,name,value", [("HalfCarPitch2DOF", "front.axle_distance", 0.0),
+                                              ("HalfCarPitch2DOF", "interconnection.front_stiffness", -1.0),
+                                              ("HalfCarPitch4DOF", "rear.tire_stiffness", 0.0)])
+def test_unphysical_parameter_is_rejected(ident, name, value):
+    """A value below the declared min is refused by fmi2SetReal; a zero length or tire stiffness
+    (allowed by min = 0, but not physical) makes initialization fail."""
+    s = Slave(ident)
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        if value < s.var[name].min:
+            with pytest.raises(Exception, match="fmi2SetReal"):
+                s.set_named({name: value})
+        else:
+            s.set_named({name: value})
+            s.fmu.enterInitializationMode()
+            with pytest.raises(Exception, match="fmi2ExitInitializationMode"):
+                s.fmu.exitInitializationMode()
+    finally:
+        s.fmu.freeInstance()

@@ -36,6 +36,11 @@ impl Interconnection {
         non_negative("interconnection.rear_stiffness", self.rear_stiffness)?;
         non_negative("interconnection.front_arm", self.front_arm)?;
         non_negative("interconnection.rear_arm", self.rear_arm)?;
+        let springs = self.front_stiffness > 0.0 && self.rear_stiffness > 0.0;
+        if springs && self.front_arm + self.rear_arm <= 0.0 {
+            // Eq. 26.118 is 0/0: the beam has no length
+            return Err("interconnection.front_arm + interconnection.rear_arm must be positive when both interconnection springs are present".into());
+        }
         if self.hinge_position.is_finite() {
             Ok(())
         } else {
@@ -374,6 +379,22 @@ mod tests {
             assert!((energy(g) - 0.5 * u * u * chi).abs() < 1e-12 * chi * 1e-4);
             assert!((energy(g) - quadratic).abs() < 1e-12 * chi * 1e-4);
         }
+    }
+
+    /// Limits of Eq. 26.118: one spring alone (or a beam free to turn) adds nothing; with
+    /// l_1 = 0 the front spring acts at the hinge and chi = chi_1; a beam of no length is
+    /// rejected.
+    #[test]
+    fn interconnection_limits() {
+        let mut ic = interconnected().interconnection;
+        ic.rear_stiffness = 0.0;
+        assert_eq!(ic.stiffness(), 0.0);
+        ic.rear_stiffness = 35e3;
+        ic.front_arm = 0.0;
+        assert!((ic.stiffness() - ic.front_stiffness).abs() < 1e-9);
+        ic.rear_arm = 0.0;
+        assert!(ic.validate().is_err());
+        assert!(Interconnection::default().validate().is_ok());
     }
 
     /// Road forcing of the interconnection: static equilibrium against an explicit model with
