@@ -438,7 +438,7 @@ def test_unphysical_parameter_is_rejected(ident, name, value):
     s = Slave(ident)
     try:
         s.fmu.setupExperiment(startTime=0.0)
-        if value < s.var[name].min:
+        if value < float(s.var[name].min):
             with pytest.raises(Exception, match="fmi2SetReal"):
                 s.set_named({name: value})
         else:
