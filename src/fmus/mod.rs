@@ -8,6 +8,9 @@ pub mod either_slave;
 pub mod linear_slave;
 pub mod ode_slave;
 
+pub mod half_car_common;
+pub mod half_car_pitch_2dof;
+pub mod half_car_pitch_4dof;
 pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
 pub mod quarter_car_3dof;
@@ -22,6 +25,8 @@ use ode_slave::OdeSlave;
 // The slave types exported by the cdylib crates in `fmus/`.
 pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
 pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
+pub type HalfCarPitch2DOF = LinearSlave<half_car_pitch_2dof::HalfCarPitch2DofFmu>;
+pub type HalfCarPitch4DOF = LinearSlave<half_car_pitch_4dof::HalfCarPitch4DofFmu>;
 pub type QuarterCar3DOF = LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>;
 pub type QuarterCarAbsorber = LinearSlave<quarter_car_absorber::QuarterCarAbsorberFmu>;
 pub type QuarterCarTire = LinearSlave<quarter_car_tire::QuarterCarTireFmu>;

@@ -1,5 +1,6 @@
 //! The chapter's physics, in its notation and SI units. No FMI types, no `unsafe`.
 
 pub mod checks;
+pub mod half_car;
 pub mod quarter_car;
 pub mod roll;
