@@ -1,0 +1,46 @@
+//! Cost per communication step of every packaged FMU through its C API (issue 5), against the
+//! bare physics step in Rust, plus accuracy per cost, instantiation time and memory per instance.
+//! Prints a Markdown report; `scripts/bench.sh` writes it to bench/RESULTS.md.
+//!
+//! `cargo bench --bench fmi_cycle [-- --quick]` after `bash scripts/build.sh`.
+
+mod accuracy;
+mod cycle;
+mod fmu;
+mod physics;
+mod report;
+mod timing;
+
+use std::path::Path;
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let (steps, reps, live) = if quick {
+        (100_000, 3, 1_000)
+    } else {
+        (1_000_000, 7, 10_000)
+    };
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e} (run scripts/build.sh first)", dir.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
+        .collect();
+    paths.sort();
+    // QuarterCar2DOF first: its memory figure is taken before anything else grew the heap.
+    paths.sort_by_key(|p| !p.ends_with("QuarterCar2DOF.fmu"));
+    let bare = physics::measure(steps, reps);
+    let mut rows = Vec::new();
+    let mut accuracy = None;
+    for path in &paths {
+        let fmu = fmu::Fmu::load(path);
+        eprintln!("measuring {}", fmu.id);
+        let is_2dof = fmu.id == "QuarterCar2DOF";
+        let figures = cycle::measure(&fmu, steps, reps, if is_2dof { live } else { 0 });
+        if is_2dof {
+            accuracy = Some(accuracy::measure(&fmu, reps));
+        }
+        rows.push((fmu.id.clone(), figures));
+    }
+    report::print(&bare, &rows, accuracy.as_ref(), steps, reps, live);
+}

@@ -1,0 +1,151 @@
+//! The Markdown report.
+
+use crate::accuracy::AccuracyFigures;
+use crate::cycle::{CycleFigures, DT_ALTERNATING};
+use crate::physics::BareFigures;
+use crate::timing::Sample;
+
+fn pair(s: &Sample) -> String {
+    format!("{:.1} / {:.1}", s.min(), s.median())
+}
+
+fn verdict(ok: bool) -> &'static str {
+    if ok {
+        "met"
+    } else {
+        "NOT met"
+    }
+}
+
+pub fn print(
+    bare: &BareFigures,
+    rows: &[(String, CycleFigures)],
+    accuracy: Option<&AccuracyFigures>,
+    steps: usize,
+    reps: usize,
+    live: usize,
+) {
+    let [a, b] = DT_ALTERNATING.map(|d| d * 1e3);
+    println!("## Cost per communication step (ns, min / median of {reps} runs of {steps} steps)\n");
+    println!(
+        "Fixed step dt = 1 ms; variable step alternates {a} ms and {b} ms. Cycle = fmi2SetReal of"
+    );
+    println!(
+        "every road input + fmi2DoStep + fmi2GetReal of the logged outputs, through the C API.\n"
+    );
+    println!("| FMU | fmi2DoStep, fixed | cycle, fixed | fmi2DoStep, variable | cycle, variable | logged outputs |");
+    println!("|---|---|---|---|---|---|");
+    println!(
+        "| bare `ExactStepper::advance` (QuarterCar2DOF, Rust) | {} | | {} | | |",
+        pair(&bare.fixed),
+        pair(&bare.variable)
+    );
+    for (id, f) in rows {
+        println!(
+            "| {id} | {} | {} | {} | {} | {} |",
+            pair(&f.step_fixed),
+            pair(&f.cycle_fixed),
+            pair(&f.step_variable),
+            pair(&f.cycle_variable),
+            f.outputs.join(", ")
+        );
+    }
+    println!("\n## Ratios (mins of the same run), set-up and growth\n");
+    println!("| FMU | cycle / bare step | variable / fixed cycle | instantiate + setup + init (us, median) | first fmi2DoStep (us, median) | cycle at 10^{} / 10^{} steps (ns) | ratio |",
+        (steps as f64 * 10.0).log10().round(), (steps as f64 / 10.0).log10().round());
+    println!("|---|---|---|---|---|---|---|");
+    for (id, f) in rows {
+        println!(
+            "| {id} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} / {:.1} | {:.3} |",
+            f.cycle_fixed.min() / bare.fixed.min(),
+            f.cycle_variable.min() / f.cycle_fixed.min(),
+            f.init_ns / 1e3,
+            f.first_step_ns / 1e3,
+            f.cycle_long,
+            f.cycle_short.min(),
+            f.cycle_long / f.cycle_short.min()
+        );
+    }
+    if let Some(acc) = accuracy {
+        print_accuracy(acc);
+    }
+    print_targets(bare, rows, accuracy, live);
+}
+
+fn print_accuracy(acc: &AccuracyFigures) {
+    println!("\n## Accuracy per cost (QuarterCar2DOF, Example 26.3, piecewise-linear road, 10 ms kinks)\n");
+    println!(
+        "Error: largest |error| of body.z and wheel.z at the 10 ms points, relative to each peak"
+    );
+    println!(
+        "(peak body.z {:.4} m), against the analytic solution (exp of the augmented [q; q'; h; h'] system).\n",
+        acc.peak_body
+    );
+    println!("| method | step | error / peak | cost per simulated second (us) |");
+    println!("|---|---|---|---|");
+    println!(
+        "| FMU exact step through the C API | 10 ms | {:.1e} | {:.2} |",
+        acc.fmu_error,
+        acc.fmu_ns_per_second / 1e3
+    );
+    println!(
+        "| classical RK4 (Eq. 26.22, plain Rust) | {:.4} ms | {:.1e} | {:.2} |",
+        acc.rk4_step * 1e3,
+        acc.rk4_error,
+        acc.rk4_ns_per_second / 1e3
+    );
+    println!(
+        "\nRK4 / exact cost at equal accuracy (1e-9 of the peak): {:.1}",
+        acc.rk4_ns_per_second / acc.fmu_ns_per_second
+    );
+}
+
+fn print_targets(
+    bare: &BareFigures,
+    rows: &[(String, CycleFigures)],
+    accuracy: Option<&AccuracyFigures>,
+    live: usize,
+) {
+    let Some((_, f)) = rows.iter().find(|(id, _)| id == "QuarterCar2DOF") else {
+        return;
+    };
+    println!("\n## Targets (QuarterCar2DOF)\n");
+    println!("| target | measured | |");
+    println!("|---|---|---|");
+    let cycle = f.cycle_fixed.min() / bare.fixed.min();
+    println!(
+        "| fixed-step cycle <= 3x bare physics step | {cycle:.2}x | {} |",
+        verdict(cycle <= 3.0)
+    );
+    let variable = f.cycle_variable.min() / f.cycle_fixed.min();
+    println!(
+        "| variable-step cycle <= 1.5x fixed-step cycle | {variable:.2}x | {} |",
+        verdict(variable <= 1.5)
+    );
+    if let Some(acc) = accuracy {
+        let gain = acc.rk4_ns_per_second / acc.fmu_ns_per_second;
+        let accurate = acc.fmu_error < 1e-9;
+        println!(
+            "| exact step >= 20x cheaper than RK4 at 1e-9 of the peak | {gain:.1}x (exact step error {:.1e}) | {} |",
+            acc.fmu_error,
+            verdict(gain >= 20.0 && accurate)
+        );
+    }
+    let init = f.init_ns / 1e3;
+    println!(
+        "| instantiate + setup + initialization < 100 us | {init:.1} us | {} |",
+        verdict(init < 100.0)
+    );
+    if let Some(bytes) = f.bytes_per_instance {
+        println!(
+            "| <= 8 KiB resident per live instance ({live} instances) | {:.2} KiB | {} |",
+            bytes / 1024.0,
+            verdict(bytes <= 8192.0)
+        );
+    }
+    let growth = f.cycle_long / f.cycle_short.min();
+    println!(
+        "| no growth with simulated time (10x steps / 1/10 steps) | {growth:.3} | {} |",
+        verdict(growth < 1.2)
+    );
+}
