@@ -5,7 +5,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use crate::fmu::{Component, Fmu, OK};
-use crate::timing::{median_each, repeat, resident_bytes, Sample};
+use crate::physics::Bare;
+use crate::timing::{interleaved, median_each, resident_bytes, Sample};
 
 /// Outputs an engineer logs, in preference order; other outputs fill up to five.
 const LOGGED: &[&str] = &[
@@ -37,7 +38,8 @@ pub struct Master<'a> {
     pub output_names: Vec<String>,
     values: Vec<f64>,
     out: Vec<f64>,
-    road: Vec<[f64; 2]>,
+    /// Input values of each road sample, in the order of `inputs`.
+    table: Vec<Vec<f64>>,
     time: f64,
 }
 
@@ -61,6 +63,19 @@ impl<'a> Master<'a> {
             }
         }
         let outputs = names.iter().map(|n| fmu.vr(n).unwrap()).collect();
+        // Heights from the road samples, rates (inputs named *_dot) their slopes.
+        let is_rate: Vec<bool> = inputs
+            .iter()
+            .map(|vr| {
+                fmu.variables
+                    .iter()
+                    .any(|v| v.vr == *vr && v.name.ends_with("_dot"))
+            })
+            .collect();
+        let table = road_table()
+            .into_iter()
+            .map(|[h, slope]| is_rate.iter().map(|r| if *r { slope } else { h }).collect())
+            .collect();
         Master {
             fmu,
             c,
@@ -69,27 +84,9 @@ impl<'a> Master<'a> {
             inputs,
             outputs,
             output_names: names,
-            road: road_table(),
+            table,
             time: 0.0,
         }
-    }
-
-    /// Sets every input: heights from the table, rates (inputs named *_dot) to its slope.
-    fn set_inputs(&mut self, k: usize) {
-        let [h, slope] = self.road[k & 1023];
-        for (i, vr) in self.inputs.iter().enumerate() {
-            let rate = self
-                .fmu
-                .variables
-                .iter()
-                .any(|v| v.vr == *vr && v.name.ends_with("_dot"));
-            self.values[i] = if rate { slope } else { h };
-        }
-        let api = &self.fmu.api;
-        let n = self.inputs.len();
-        let status =
-            unsafe { (api.set_real)(self.c, self.inputs.as_ptr(), n, self.values.as_ptr()) };
-        debug_assert_eq!(status, OK);
     }
 
     /// `steps` steps of fmi2DoStep alone, step size `dt(k)`.
@@ -110,17 +107,10 @@ impl<'a> Master<'a> {
         let api = &self.fmu.api;
         let mut t = self.time;
         let (n_in, n_out) = (self.inputs.len(), self.outputs.len());
-        // The road values are precomputed per table entry, outside the timed loop body.
-        let table: Vec<Vec<f64>> = (0..1024)
-            .map(|k| {
-                self.set_inputs(k);
-                self.values.clone()
-            })
-            .collect();
         for k in 0..steps {
             let h = dt(k);
             unsafe {
-                let values = &table[k & 1023];
+                let values = &self.table[k & 1023];
                 let s1 = (api.set_real)(self.c, self.inputs.as_ptr(), n_in, values.as_ptr());
                 let s2 = (api.do_step)(self.c, t, h, 1);
                 let s3 =
@@ -158,32 +148,53 @@ pub fn alternating(k: usize) -> f64 {
 
 pub struct CycleFigures {
     pub outputs: Vec<String>,
+    pub bare_fixed: Sample,
+    pub bare_variable: Sample,
     pub step_fixed: Sample,
     pub cycle_fixed: Sample,
     pub step_variable: Sample,
     pub cycle_variable: Sample,
     pub cycle_short: Sample,
-    pub cycle_long: f64,
+    pub cycle_long: Sample,
     pub init_ns: f64,
     pub first_step_ns: f64,
     pub bytes_per_instance: Option<f64>,
 }
 
+/// Every timing of one FMU, the bare Rust step interleaved with the C API loops.
 pub fn measure(fmu: &Fmu, steps: usize, reps: usize, live: usize) -> CycleFigures {
     let bytes_per_instance = (live > 0).then(|| memory(fmu, live));
+    let mut bare = Bare::new();
     let mut m = Master::new(fmu);
-    m.hold_road();
-    let step_fixed = repeat(reps, steps, |n| m.steps(n, |_| DT));
-    let step_variable = repeat(reps, steps, |n| m.steps(n, alternating));
-    let cycle_fixed = repeat(reps, steps, |n| m.cycles(n, |_| DT));
-    let cycle_variable = repeat(reps, steps, |n| m.cycles(n, alternating));
-    let cycle_short = repeat(reps, steps / 10, |n| m.cycles(n, |_| DT));
-    let cycle_long = repeat(1, steps * 10, |n| m.cycles(n, |_| DT)).min();
+    let mut samples = interleaved(6, reps, steps, |kind, n| match kind {
+        0 => bare.run(n, |_| DT),
+        1 => bare.run(n, alternating),
+        2 => {
+            m.hold_road();
+            m.steps(n, |_| DT)
+        }
+        3 => {
+            m.hold_road();
+            m.steps(n, alternating)
+        }
+        4 => m.cycles(n, |_| DT),
+        _ => m.cycles(n, alternating),
+    })
+    .into_iter();
+    let mut next = || samples.next().unwrap();
+    let (bare_fixed, bare_variable, step_fixed) = (next(), next(), next());
+    let (step_variable, cycle_fixed, cycle_variable) = (next(), next(), next());
+    // Growth: 1/10 and 10x the steps, interleaved (the long runs fewer times).
+    let cycle_short = interleaved(1, reps, steps / 10, |_, n| m.cycles(n, |_| DT)).remove(0);
+    let long_reps = reps.div_ceil(3);
+    let cycle_long = interleaved(1, long_reps, steps * 10, |_, n| m.cycles(n, |_| DT)).remove(0);
     let outputs = m.output_names.clone();
     drop(m);
     let (init_ns, first_step_ns) = instantiation(fmu, 2000);
     CycleFigures {
         outputs,
+        bare_fixed,
+        bare_variable,
         step_fixed,
         cycle_fixed,
         step_variable,

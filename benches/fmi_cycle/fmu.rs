@@ -91,7 +91,22 @@ pub struct Fmu {
     pub guid: CString,
     pub variables: Vec<Variable>,
     pub api: Api,
-    pub dir: tempfile::TempDir,
+    pub dir: Unpacked,
+}
+
+/// Where the FMU was unpacked: removed at the end unless FMI_BENCH_KEEP is set.
+pub enum Unpacked {
+    Temporary(tempfile::TempDir),
+    Kept(PathBuf),
+}
+
+impl Unpacked {
+    pub fn path(&self) -> &Path {
+        match self {
+            Unpacked::Temporary(t) => t.path(),
+            Unpacked::Kept(p) => p,
+        }
+    }
 }
 
 impl Fmu {
@@ -122,6 +137,14 @@ impl Fmu {
             .collect();
         let binary: PathBuf = dir.path().join(format!("binaries/linux64/{id}.so"));
         let api = unsafe { Api::open(&binary) };
+        let dir = if std::env::var_os("FMI_BENCH_KEEP").is_some() {
+            // For profilers, which resolve symbols in the binary after the run.
+            let kept = dir.keep();
+            eprintln!("keeping {}", kept.display());
+            Unpacked::Kept(kept)
+        } else {
+            Unpacked::Temporary(dir)
+        };
         Fmu {
             id,
             guid,

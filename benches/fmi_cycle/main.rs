@@ -29,7 +29,6 @@ fn main() {
     paths.sort();
     // QuarterCar2DOF first: its memory figure is taken before anything else grew the heap.
     paths.sort_by_key(|p| !p.ends_with("QuarterCar2DOF.fmu"));
-    let bare = physics::measure(steps, reps);
     let mut rows = Vec::new();
     let mut accuracy = None;
     for path in &paths {
@@ -42,5 +41,5 @@ fn main() {
         }
         rows.push((fmu.id.clone(), figures));
     }
-    report::print(&bare, &rows, accuracy.as_ref(), steps, reps, live);
+    report::print(&rows, accuracy.as_ref(), steps, reps, live);
 }

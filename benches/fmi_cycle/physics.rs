@@ -6,27 +6,29 @@ use nalgebra::DVector;
 use ride_comfort::linear::{augmented_matrix, ExactStepper};
 use ride_comfort::models::quarter_car::QuarterCar2Dof;
 
-use crate::cycle::{alternating, DT};
-use crate::timing::{repeat, Sample};
-
-pub struct BareFigures {
-    pub fixed: Sample,
-    pub variable: Sample,
+pub struct Bare {
+    stepper: ExactStepper,
+    x: DVector<f64>,
 }
 
-pub fn measure(steps: usize, reps: usize) -> BareFigures {
-    let system = QuarterCar2Dof::example_26_3().system();
-    let space = system.state_space();
-    let mut stepper = ExactStepper::new(augmented_matrix(&space), space.a.nrows());
-    let mut x = DVector::zeros(space.a.nrows());
-    let (h, r) = ([0.01], [0.08]);
-    let mut run = |n: usize, dt: fn(usize) -> f64| {
-        for k in 0..n {
-            stepper.advance(&mut x, black_box(&h), black_box(&r), dt(k));
+impl Bare {
+    pub fn new() -> Bare {
+        let system = QuarterCar2Dof::example_26_3().system();
+        let space = system.state_space();
+        let states = space.a.nrows();
+        Bare {
+            stepper: ExactStepper::new(augmented_matrix(&space), states),
+            x: DVector::zeros(states),
         }
-        black_box(&x);
-    };
-    let fixed = repeat(reps, steps, |n| run(n, |_| DT));
-    let variable = repeat(reps, steps, |n| run(n, alternating));
-    BareFigures { fixed, variable }
+    }
+
+    /// `steps` steps of step size `dt(k)` with a road line h = 10 mm, h' = 0.08 m/s.
+    pub fn run(&mut self, steps: usize, dt: impl Fn(usize) -> f64) {
+        let (h, r) = ([0.01], [0.08]);
+        for k in 0..steps {
+            self.stepper
+                .advance(&mut self.x, black_box(&h), black_box(&r), dt(k));
+        }
+        black_box(&self.x);
+    }
 }

@@ -2,7 +2,6 @@
 
 use crate::accuracy::AccuracyFigures;
 use crate::cycle::{CycleFigures, DT_ALTERNATING};
-use crate::physics::BareFigures;
 use crate::timing::Sample;
 
 fn pair(s: &Sample) -> String {
@@ -18,7 +17,6 @@ fn verdict(ok: bool) -> &'static str {
 }
 
 pub fn print(
-    bare: &BareFigures,
     rows: &[(String, CycleFigures)],
     accuracy: Option<&AccuracyFigures>,
     steps: usize,
@@ -35,12 +33,12 @@ pub fn print(
     );
     println!("| FMU | fmi2DoStep, fixed | cycle, fixed | fmi2DoStep, variable | cycle, variable | logged outputs |");
     println!("|---|---|---|---|---|---|");
-    println!(
-        "| bare `ExactStepper::advance` (QuarterCar2DOF, Rust) | {} | | {} | | |",
-        pair(&bare.fixed),
-        pair(&bare.variable)
-    );
     for (id, f) in rows {
+        println!(
+            "| bare `ExactStepper::advance` (QuarterCar2DOF, Rust), beside {id} | {} | | {} | | |",
+            pair(&f.bare_fixed),
+            pair(&f.bare_variable)
+        );
         println!(
             "| {id} | {} | {} | {} | {} | {} |",
             pair(&f.step_fixed),
@@ -57,19 +55,19 @@ pub fn print(
     for (id, f) in rows {
         println!(
             "| {id} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} / {:.1} | {:.3} |",
-            f.cycle_fixed.min() / bare.fixed.min(),
+            f.cycle_fixed.min() / f.bare_fixed.min(),
             f.cycle_variable.min() / f.cycle_fixed.min(),
             f.init_ns / 1e3,
             f.first_step_ns / 1e3,
-            f.cycle_long,
+            f.cycle_long.min(),
             f.cycle_short.min(),
-            f.cycle_long / f.cycle_short.min()
+            f.cycle_long.min() / f.cycle_short.min()
         );
     }
     if let Some(acc) = accuracy {
         print_accuracy(acc);
     }
-    print_targets(bare, rows, accuracy, live);
+    print_targets(rows, accuracy, live);
 }
 
 fn print_accuracy(acc: &AccuracyFigures) {
@@ -100,19 +98,14 @@ fn print_accuracy(acc: &AccuracyFigures) {
     );
 }
 
-fn print_targets(
-    bare: &BareFigures,
-    rows: &[(String, CycleFigures)],
-    accuracy: Option<&AccuracyFigures>,
-    live: usize,
-) {
+fn print_targets(rows: &[(String, CycleFigures)], accuracy: Option<&AccuracyFigures>, live: usize) {
     let Some((_, f)) = rows.iter().find(|(id, _)| id == "QuarterCar2DOF") else {
         return;
     };
     println!("\n## Targets (QuarterCar2DOF)\n");
     println!("| target | measured | |");
     println!("|---|---|---|");
-    let cycle = f.cycle_fixed.min() / bare.fixed.min();
+    let cycle = f.cycle_fixed.min() / f.bare_fixed.min();
     println!(
         "| fixed-step cycle <= 3x bare physics step | {cycle:.2}x | {} |",
         verdict(cycle <= 3.0)
@@ -143,7 +136,7 @@ fn print_targets(
             verdict(bytes <= 8192.0)
         );
     }
-    let growth = f.cycle_long / f.cycle_short.min();
+    let growth = f.cycle_long.min() / f.cycle_short.min();
     println!(
         "| no growth with simulated time (10x steps / 1/10 steps) | {growth:.3} | {} |",
         verdict(growth < 1.2)

@@ -15,17 +15,28 @@ impl Sample {
     }
 }
 
-/// Runs `body(steps)` `repetitions` times; each run is timed and divided by `steps`.
-pub fn repeat(repetitions: usize, steps: usize, mut body: impl FnMut(usize)) -> Sample {
-    let mut ns: Vec<f64> = (0..repetitions)
-        .map(|_| {
+/// `reps` rounds of `body(kind, steps)` for every kind in 0..kinds, interleaved so that every
+/// kind sees the same load of the (shared) machine: one sample per kind.
+pub fn interleaved(
+    kinds: usize,
+    reps: usize,
+    steps: usize,
+    mut body: impl FnMut(usize, usize),
+) -> Vec<Sample> {
+    let mut ns = vec![Vec::with_capacity(reps); kinds];
+    for _ in 0..reps {
+        for (kind, ns) in ns.iter_mut().enumerate() {
             let start = Instant::now();
-            body(steps);
-            start.elapsed().as_nanos() as f64 / steps as f64
+            body(kind, steps);
+            ns.push(start.elapsed().as_nanos() as f64 / steps as f64);
+        }
+    }
+    ns.into_iter()
+        .map(|mut v| {
+            v.sort_by(f64::total_cmp);
+            Sample(v)
         })
-        .collect();
-    ns.sort_by(f64::total_cmp);
-    Sample(ns)
+        .collect()
 }
 
 /// Median of single timings of `body` in ns.

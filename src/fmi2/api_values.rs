@@ -15,7 +15,7 @@ unsafe fn get<S: Slave, T>(
     vr: *const fmi2ValueReference,
     n: usize,
     out: *mut T,
-    convert: fn(f64) -> T,
+    convert: impl Fn(f64) -> T + Copy,
 ) -> Status {
     call::<S>(c, function, |inst| {
         inst.require(function, phase::READABLE)?;
@@ -37,7 +37,7 @@ unsafe fn set<S: Slave, T: Copy>(
     vr: *const fmi2ValueReference,
     n: usize,
     values: *const T,
-    convert: fn(T) -> f64,
+    convert: impl Fn(T) -> f64 + Copy,
 ) -> Status {
     call::<S>(c, function, |inst| {
         inst.require(function, phase::SETTABLE)?;
@@ -57,7 +57,7 @@ fn check_writes<S: Slave, T: Copy>(
     kind: Kind,
     vrs: &[fmi2ValueReference],
     values: &[T],
-    convert: fn(T) -> f64,
+    convert: impl Fn(T) -> f64 + Copy,
 ) -> Outcome<()> {
     for (vr, value) in vrs.iter().zip(values) {
         let (slot, _) = inst.variable(*vr, kind)?;

@@ -57,6 +57,7 @@ pub struct Variable {
 impl Variable {
     /// Whether the master may set this variable before or during initialization
     /// (FMI 2.0 section 2.2.7: initial exact or approx, or an input).
+    #[inline]
     pub fn settable_before_init(&self) -> bool {
         self.causality == Causality::Input
             || (self.variability != Variability::Constant
@@ -64,6 +65,7 @@ impl Variable {
     }
 
     /// Whether the master may set this variable after initialization (inputs, tunable parameters).
+    #[inline]
     pub fn settable_after_init(&self) -> bool {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
@@ -85,11 +87,13 @@ pub struct ModelDescription {
 
 impl ModelDescription {
     /// Position in `variables` of the variable with value reference `vr`.
+    #[inline]
     pub fn slot(&self, vr: u32) -> Option<usize> {
         let slot = *self.slot_of_vr.get(vr as usize)?;
         (slot != u16::MAX).then_some(slot as usize)
     }
 
+    #[inline]
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.slot(vr).map(|s| &self.variables[s])
     }

@@ -34,7 +34,7 @@ pub unsafe fn call<S: Slave>(
     if instance.phase == Phase::Fatal {
         return Status::Fatal;
     }
-    if instance.log.wants("logCalls") {
+    if instance.log.wants_calls() {
         let state = instance.phase.name();
         instance.log.message(
             Status::Ok,

@@ -118,6 +118,7 @@ impl<S: Slave> Instance<S> {
     }
 
     /// The variable `vr` if it exists and is of `kind`.
+    #[inline]
     pub fn variable(&self, vr: u32, kind: Kind) -> Outcome<(usize, &'static Variable)> {
         let description = S::description();
         let slot = description
@@ -134,25 +135,34 @@ impl<S: Slave> Instance<S> {
     }
 
     /// Builds the slave from the current values if it is missing.
+    #[inline]
     pub fn ensure_configured(&mut self) -> Outcome<&mut S> {
         if self.slave.is_none() {
-            let values = Values {
-                description: S::description(),
-                values: &self.values,
-            };
-            let slave = S::configure(&values, self.experiment.tolerance)
-                .map_err(|m| error(format!("invalid parameters: {m}")))?;
-            for (vr, value) in slave.calculated_parameters() {
-                if let Some(slot) = S::description().slot(vr) {
-                    self.values[slot] = value;
-                }
-            }
-            self.slave = Some(slave);
+            self.configure()?;
         }
         Ok(self.slave.as_mut().expect("configured above"))
     }
 
+    /// Builds the slave from the current values.
+    #[cold]
+    fn configure(&mut self) -> Outcome<()> {
+        let values = Values {
+            description: S::description(),
+            values: &self.values,
+        };
+        let slave = S::configure(&values, self.experiment.tolerance)
+            .map_err(|m| error(format!("invalid parameters: {m}")))?;
+        for (vr, value) in slave.calculated_parameters() {
+            if let Some(slot) = S::description().slot(vr) {
+                self.values[slot] = value;
+            }
+        }
+        self.slave = Some(slave);
+        Ok(())
+    }
+
     /// Current value of the variable in `slot`.
+    #[inline]
     pub fn read(&mut self, slot: usize) -> Outcome<f64> {
         let variable = &S::description().variables[slot];
         let computed = matches!(
@@ -173,6 +183,7 @@ impl<S: Slave> Instance<S> {
     }
 
     /// Checks that `value` may be written to the variable in `slot` now.
+    #[inline]
     pub fn check_write(&self, slot: usize, value: f64) -> Outcome<()> {
         let v = &S::description().variables[slot];
         let allowed = match self.phase {

@@ -11,7 +11,12 @@ pub struct Log {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: Vec<bool>,
+    /// `wants("logCalls")`, kept up to date: it is asked on every FMI call.
+    calls: bool,
 }
+
+/// The debug category that traces every FMI call.
+const CALLS: &str = "logCalls";
 
 impl Log {
     pub fn new(
@@ -20,12 +25,21 @@ impl Log {
         instance_name: &str,
         debug_on: bool,
     ) -> Log {
-        Log {
+        let mut log = Log {
             logger,
             environment,
             instance_name: to_c_string(instance_name),
             enabled: vec![debug_on; LOG_CATEGORIES.len()],
-        }
+            calls: false,
+        };
+        log.calls = log.wants(CALLS);
+        log
+    }
+
+    /// `wants("logCalls")` without the category search.
+    #[inline]
+    pub fn wants_calls(&self) -> bool {
+        self.calls
     }
 
     /// fmi2SetDebugLogging: `categories` empty means all of them. Returns the unknown name, if any.
@@ -44,6 +58,7 @@ impl Log {
                 self.enabled[i] = on;
             }
         }
+        self.calls = self.wants(CALLS);
         Ok(())
     }
 

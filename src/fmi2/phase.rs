@@ -27,10 +27,12 @@ impl Phase {
         }
     }
 
+    #[inline]
     fn bit(self) -> u8 {
         1 << (self as u8)
     }
 
+    #[inline]
     pub fn is_in(self, set: Phases) -> bool {
         set.0 & self.bit() != 0
     }

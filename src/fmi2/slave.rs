@@ -19,6 +19,27 @@ impl Values<'_> {
             .unwrap_or_else(|| panic!("value reference {vr} is not in the model description"));
         self.values[slot]
     }
+
+    /// Where input `vr` and its rate input live, for [`Inputs::line_at`]: resolving them once
+    /// at configuration spares the lookups on every call.
+    pub fn line_slots(&self, vr: u32, rate_vr: u32) -> LineSlots {
+        let slot = |vr: u32| {
+            self.description
+                .slot(vr)
+                .unwrap_or_else(|| panic!("value reference {vr} is not in the model description"))
+        };
+        LineSlots {
+            value: slot(vr),
+            rate: slot(rate_vr),
+        }
+    }
+}
+
+/// Slots of an input and of the input that is its rate (from [`Values::line_slots`]).
+#[derive(Clone, Copy, Debug)]
+pub struct LineSlots {
+    value: usize,
+    rate: usize,
 }
 
 /// The continuous inputs over the coming step: each is a line value + slope * (tau - t).
@@ -30,6 +51,7 @@ pub struct Inputs<'a> {
 }
 
 impl Inputs<'_> {
+    #[inline]
     fn slot(&self, vr: u32) -> usize {
         self.description
             .slot(vr)
@@ -37,22 +59,44 @@ impl Inputs<'_> {
     }
 
     /// Value of input `vr` at the start of the step.
+    #[inline]
     pub fn value(&self, vr: u32) -> f64 {
         self.values[self.slot(vr)]
     }
 
     /// The input rate that stands for the slope of `vr` when the master set no derivative.
+    #[inline]
     fn rate_input(&self, vr: u32) -> Option<u32> {
         self.rate_of.iter().find(|(v, _)| *v == vr).map(|(_, r)| *r)
     }
 
     /// Slope of input `vr` over the step: the derivative the master set with
     /// fmi2SetRealInputDerivatives, else the value of its rate input, else 0.
+    #[inline]
     pub fn slope(&self, vr: u32) -> f64 {
-        match self.derivatives[self.slot(vr)] {
+        self.line(vr).1
+    }
+
+    /// (value, slope) of the input at `slots`: as [`Inputs::line`] for its value reference, when
+    /// `slots` names one of the pairs in `rate_of`.
+    #[inline]
+    pub fn line_at(&self, slots: LineSlots) -> (f64, f64) {
+        let slope = match self.derivatives[slots.value] {
+            Some(d) => d,
+            None => self.values[slots.rate],
+        };
+        (self.values[slots.value], slope)
+    }
+
+    /// (value, slope) of input `vr`: one slot lookup for both.
+    #[inline]
+    pub fn line(&self, vr: u32) -> (f64, f64) {
+        let slot = self.slot(vr);
+        let slope = match self.derivatives[slot] {
             Some(d) => d,
             None => self.rate_input(vr).map_or(0.0, |r| self.value(r)),
-        }
+        };
+        (self.values[slot], slope)
     }
 
     /// d slope(value_vr) / d input(known_vr): 1 when `known_vr` is the rate input that

@@ -7,8 +7,10 @@ use std::marker::PhantomData;
 use nalgebra::{DMatrix, DVector};
 
 use crate::fmi2::description::ModelDescription;
-use crate::fmi2::slave::{Inputs, Slave, Values};
-use crate::linear::{augmented_matrix, ExactStepper, Observation, OutputRow, SecondOrderSystem};
+use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
+use crate::linear::{
+    augmented_matrix, ExactStepper, Observation, OutputRow, SecondOrderSystem, StateSpace,
+};
 
 /// What one linear FMU declares.
 pub trait LinearBinding: 'static {
@@ -67,10 +69,14 @@ impl LinearSetup {
 }
 
 pub struct LinearSlave<B: LinearBinding> {
-    /// Output rows by value reference (dense; `None` where no output).
-    rows: Vec<Option<OutputRow>>,
+    /// Output rows over z = [x; h; r], row-major, `width` values each.
+    rows: Vec<f64>,
+    /// Row of each value reference (dense; `NO_ROW` where no output).
+    row_of_vr: Vec<u16>,
+    width: usize,
+    /// Slots of each road input (height and rate), in the order of `B::road()`.
+    road: Vec<LineSlots>,
     calculated: Vec<(u32, f64)>,
-    augmented: DMatrix<f64>,
     stepper: ExactStepper,
     x: DVector<f64>,
     h: Vec<f64>,
@@ -78,31 +84,64 @@ pub struct LinearSlave<B: LinearBinding> {
     _binding: PhantomData<B>,
 }
 
-impl<B: LinearBinding> LinearSlave<B> {
-    fn row(&self, vr: u32) -> Option<&OutputRow> {
-        self.rows.get(vr as usize)?.as_ref()
-    }
+const NO_ROW: u16 = u16::MAX;
 
-    /// Road heights and slopes at the current time.
-    fn road(&self, inputs: &Inputs) -> (Vec<f64>, Vec<f64>) {
-        B::road()
-            .iter()
-            .map(|(h, _)| (inputs.value(*h), inputs.slope(*h)))
-            .unzip()
+/// Sum of a_i b_i, in index order.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+impl<B: LinearBinding> LinearSlave<B> {
+    /// The output row of `vr` over z = [x; h; r].
+    #[inline]
+    fn row(&self, vr: u32) -> Option<&[f64]> {
+        let row = *self.row_of_vr.get(vr as usize)?;
+        (row != NO_ROW).then(|| {
+            let start = row as usize * self.width;
+            &self.rows[start..start + self.width]
+        })
     }
 
     fn load_road(&mut self, inputs: &Inputs) {
-        for (j, (h, _)) in B::road().iter().enumerate() {
-            self.h[j] = inputs.value(*h);
-            self.r[j] = inputs.slope(*h);
+        for (j, slots) in self.road.iter().enumerate() {
+            (self.h[j], self.r[j]) = inputs.line_at(*slots);
         }
     }
 
     /// z = [x; h; r]
     fn augmented_state(&self, inputs: &Inputs) -> DVector<f64> {
-        let (h, r) = self.road(inputs);
-        let data = self.x.iter().chain(&h).chain(&r).copied();
-        DVector::from_iterator(self.x.len() + 2 * h.len(), data)
+        let lines: Vec<(f64, f64)> = B::road().iter().map(|(h, _)| inputs.line(*h)).collect();
+        let data = self.x.iter().copied();
+        let data = data
+            .chain(lines.iter().map(|l| l.0))
+            .chain(lines.iter().map(|l| l.1));
+        DVector::from_iterator(self.width, data)
+    }
+
+    /// Output rows packed row-major over z, and the row index of each value reference.
+    fn pack_rows(setup: &LinearSetup, space: &StateSpace) -> (Vec<f64>, Vec<u16>) {
+        let max_vr = setup.outputs.iter().map(|(vr, _)| *vr).max().unwrap_or(0);
+        let mut row_of_vr = vec![NO_ROW; max_vr as usize + 1];
+        let mut rows = Vec::new();
+        for (vr, observation) in &setup.outputs {
+            let row = OutputRow::new(&setup.system, space, observation).augmented();
+            let index = match row_of_vr[*vr as usize] {
+                NO_ROW => {
+                    rows.extend_from_slice(row.as_slice());
+                    (rows.len() / row.len() - 1) as u16
+                }
+                // A value reference declared twice: the later observation wins, as before.
+                existing => {
+                    let start = existing as usize * row.len();
+                    rows[start..start + row.len()].copy_from_slice(row.as_slice());
+                    existing
+                }
+            };
+            row_of_vr[*vr as usize] = index;
+        }
+        rows.shrink_to_fit();
+        (rows, row_of_vr)
     }
 }
 
@@ -124,18 +163,19 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             B::road().iter().map(|(h, _)| values.get(*h)),
         );
         let x = setup.system.state_from(&setup.q0, &setup.qdot0, &h0);
-        let max_vr = setup.outputs.iter().map(|(vr, _)| *vr).max().unwrap_or(0);
-        let mut rows = vec![None; max_vr as usize + 1];
-        for (vr, observation) in &setup.outputs {
-            rows[*vr as usize] = Some(OutputRow::new(&setup.system, &space, observation));
-        }
+        let (rows, row_of_vr) = Self::pack_rows(&setup, &space);
         let augmented = augmented_matrix(&space);
         let m = setup.system.inputs();
         Ok(LinearSlave {
             rows,
+            row_of_vr,
+            width: augmented.ncols(),
+            road: B::road()
+                .iter()
+                .map(|(h, rate)| values.line_slots(*h, *rate))
+                .collect(),
             calculated: setup.calculated,
-            stepper: ExactStepper::new(augmented.clone(), x.len()),
-            augmented,
+            stepper: ExactStepper::new(augmented, x.len()),
             x,
             h: vec![0.0; m],
             r: vec![0.0; m],
@@ -148,9 +188,19 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
+        // y = C_x x + D_h h + D_r r (OutputRow::value), without allocating.
         let row = self.row(vr)?;
-        let (h, r) = self.road(inputs);
-        Some(row.value(&self.x, &h, &r))
+        let (nx, m) = (self.x.len(), self.road.len());
+        let road: f64 = self
+            .road
+            .iter()
+            .enumerate()
+            .map(|(j, slots)| {
+                let (value, slope) = inputs.line_at(*slots);
+                row[nx + j] * value + row[nx + m + j] * slope
+            })
+            .sum();
+        Some(dot(&row[..nx], self.x.as_slice()) + road)
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
@@ -165,21 +215,22 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
         // y^(k) = w A_aug^k z with z = [x; h; r] (r constant over the line).
-        let mut w = self.row(vr)?.augmented().transpose();
+        let mut w = DMatrix::from_row_slice(1, self.width, self.row(vr)?);
         for _ in 0..order {
-            w = &w * &self.augmented;
+            w = &w * self.stepper.augmented();
         }
         Some((w * self.augmented_state(inputs))[(0, 0)])
     }
 
     fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
         let row = self.row(unknown)?;
+        let (nx, m) = (self.x.len(), B::road().len());
         let mut partial = 0.0;
         for (j, (h, _)) in B::road().iter().enumerate() {
             if *h == known {
-                partial += row.h[j];
+                partial += row[nx + j];
             }
-            partial += row.r[j] * inputs.slope_sensitivity(*h, known);
+            partial += row[nx + m + j] * inputs.slope_sensitivity(*h, known);
         }
         Some(partial)
     }
@@ -198,5 +249,50 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         }
         self.x.copy_from_slice(state);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmus::quarter_car_2dof::QuarterCar2DofFmu;
+    use crate::generated::QuarterCar2DOF::{vr, DESCRIPTION};
+
+    /// The packed output rows give what `OutputRow::value` gives for every output and local,
+    /// for a state away from rest and a road line given by its rate input and, after that, by
+    /// an input derivative. Tolerance: round-off of a 6-term dot product of O(1e5) terms.
+    #[test]
+    fn packed_rows_evaluate_as_output_rows() {
+        let start = DESCRIPTION.start_values();
+        let values = Values {
+            description: &DESCRIPTION,
+            values: &start,
+        };
+        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        slave.x.copy_from_slice(&[0.01, -0.02, 3.0, -0.4]);
+        let setup = QuarterCar2DofFmu::build(&values).unwrap();
+        let space = setup.system.state_space();
+        let mut current = start.clone();
+        let h = DESCRIPTION.slot(vr::ROAD_H).unwrap();
+        current[h] = 0.03;
+        current[DESCRIPTION.slot(vr::ROAD_H_DOT).unwrap()] = 0.5;
+        let mut derivatives = vec![None; start.len()];
+        for (slope, derivative) in [(0.5, None), (-1.5, Some(-1.5))] {
+            derivatives[h] = derivative;
+            let inputs = Inputs {
+                description: &DESCRIPTION,
+                values: &current,
+                derivatives: &derivatives,
+                rate_of: QuarterCar2DofFmu::road(),
+            };
+            for (output, observation) in &setup.outputs {
+                let row = OutputRow::new(&setup.system, &space, observation);
+                let expected = row.value(&slave.x, &[0.03], &[slope]);
+                let got = slave.evaluate(*output, &inputs).unwrap();
+                assert!((got - expected).abs() <= 1e-12 * expected.abs().max(1.0));
+                let partial = slave.partial_derivative(*output, vr::ROAD_H, &inputs);
+                assert_eq!(partial, Some(row.h[0]));
+            }
+        }
     }
 }
