@@ -92,6 +92,28 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
+/// `dot` for N terms known at compile time: unrolled, no bounds checks in the loop.
+#[inline(always)]
+fn dot_n<const N: usize>(a: &[f64], b: &[f64]) -> f64 {
+    let (a, b): (&[f64; N], &[f64; N]) = (a.try_into().unwrap(), b.try_into().unwrap());
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+/// C_x x for the state sizes of these models, else the general loop.
+#[inline]
+fn state_part(row: &[f64], x: &[f64]) -> f64 {
+    match x.len() {
+        2 => dot_n::<2>(row, x),
+        4 => dot_n::<4>(row, x),
+        6 => dot_n::<6>(row, x),
+        8 => dot_n::<8>(row, x),
+        10 => dot_n::<10>(row, x),
+        12 => dot_n::<12>(row, x),
+        14 => dot_n::<14>(row, x),
+        _ => dot(row, x),
+    }
+}
+
 impl<B: LinearBinding> LinearSlave<B> {
     /// The output row of `vr` over z = [x; h; r].
     #[inline]
@@ -200,7 +222,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 row[nx + j] * value + row[nx + m + j] * slope
             })
             .sum();
-        Some(dot(&row[..nx], self.x.as_slice()) + road)
+        Some(state_part(&row[..nx], self.x.as_slice()) + road)
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
