@@ -57,46 +57,42 @@ impl Road {
     fn segment(&self, k: usize) -> (f64, f64) {
         (self.0[k], (self.0[k + 1] - self.0[k]) / GRID)
     }
-
-    /// h(t) and h'(t) within the pass (the segment holding t).
-    fn at(&self, t: f64) -> (f64, f64) {
-        let k = ((t / GRID) as usize).min(SEGMENTS - 1);
-        let (h, r) = self.segment(k);
-        (h + r * (t - k as f64 * GRID), r)
-    }
 }
 
 /// q'' of Eq. 26.22 for q = [z_s, z_u].
 fn acceleration(q: [f64; 2], v: [f64; 2], h: f64, hd: f64) -> [f64; 2] {
     let suspension = K * (q[1] - q[0]) + C * (v[1] - v[0]);
     let tire = P * (h - q[1]) + CP * (hd - v[1]);
-    [suspension / MS, (tire - suspension) / MU]
+    // Multiplications by the inverse masses: no division on the RK4's critical path.
+    const INV_MS: f64 = 1.0 / MS;
+    const INV_MU: f64 = 1.0 / MU;
+    [suspension * INV_MS, (tire - suspension) * INV_MU]
 }
 
-/// Classical RK4 over one pass at step `dt`, h and h' evaluated at each stage; [z_s, z_u] at
-/// every grid point.
+/// Classical RK4 over one pass at step `dt` (dividing the grid), with h(t) and h'(t) evaluated
+/// at each stage on the road segment being crossed (a stage at the segment's end takes its
+/// left limit: h is continuous there); [z_s, z_u] at every grid point.
 fn rk4(road: &Road, dt: f64) -> Vec<[f64; 2]> {
     let per_segment = (GRID / dt).round() as usize;
     let (mut q, mut v) = ([0.0; 2], [0.0; 2]);
-    let mut out = vec![q];
+    let mut out = Vec::with_capacity(SEGMENTS + 1);
+    out.push(q);
     let add = |a: [f64; 2], b: [f64; 2], s: f64| [a[0] + s * b[0], a[1] + s * b[1]];
-    for step in 0..SEGMENTS * per_segment {
-        let t = step as f64 * dt;
-        let f = |t: f64, q: [f64; 2], v: [f64; 2]| {
-            let (h, hd) = road.at(t);
-            (v, acceleration(q, v, h, hd))
-        };
-        let (k1q, k1v) = f(t, q, v);
-        let (k2q, k2v) = f(t + dt / 2.0, add(q, k1q, dt / 2.0), add(v, k1v, dt / 2.0));
-        let (k3q, k3v) = f(t + dt / 2.0, add(q, k2q, dt / 2.0), add(v, k2v, dt / 2.0));
-        let (k4q, k4v) = f(t + dt, add(q, k3q, dt), add(v, k3v, dt));
-        for i in 0..2 {
-            q[i] += dt / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
-            v[i] += dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
+    for k in 0..SEGMENTS {
+        let (h0, hd) = road.segment(k);
+        for i in 0..per_segment {
+            let s = i as f64 * dt;
+            let f = |s: f64, q: [f64; 2], v: [f64; 2]| (v, acceleration(q, v, h0 + hd * s, hd));
+            let (k1q, k1v) = f(s, q, v);
+            let (k2q, k2v) = f(s + dt / 2.0, add(q, k1q, dt / 2.0), add(v, k1v, dt / 2.0));
+            let (k3q, k3v) = f(s + dt / 2.0, add(q, k2q, dt / 2.0), add(v, k2v, dt / 2.0));
+            let (k4q, k4v) = f(s + dt, add(q, k3q, dt), add(v, k3v, dt));
+            for j in 0..2 {
+                q[j] += dt / 6.0 * (k1q[j] + 2.0 * k2q[j] + 2.0 * k3q[j] + k4q[j]);
+                v[j] += dt / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]);
+            }
         }
-        if (step + 1) % per_segment == 0 {
-            out.push(q);
-        }
+        out.push(q);
     }
     out
 }
