@@ -99,19 +99,37 @@ fn dot_n<const N: usize>(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
-/// C_x x for the state sizes of these models, else the general loop.
-#[inline]
-fn state_part(row: &[f64], x: &[f64]) -> f64 {
-    match x.len() {
-        2 => dot_n::<2>(row, x),
-        4 => dot_n::<4>(row, x),
-        6 => dot_n::<6>(row, x),
-        8 => dot_n::<8>(row, x),
-        10 => dot_n::<10>(row, x),
-        12 => dot_n::<12>(row, x),
-        14 => dot_n::<14>(row, x),
-        _ => dot(row, x),
+/// y = C_x x + D_h h + D_r r for one packed `row` (OutputRow::value, in its order of
+/// summation), with NX states and M road inputs known at compile time.
+#[inline(always)]
+fn output<const NX: usize, const M: usize>(
+    row: &[f64],
+    x: &[f64],
+    road: &[LineSlots],
+    inputs: &Inputs,
+) -> f64 {
+    let road: &[LineSlots; M] = road.try_into().expect("M road inputs");
+    let row = &row[..NX + 2 * M];
+    let mut from_road = -0.0;
+    for (j, slots) in road.iter().enumerate() {
+        let (value, slope) = inputs.line_at(*slots);
+        from_road += row[NX + j] * value + row[NX + M + j] * slope;
     }
+    dot_n::<NX>(&row[..NX], x) + from_road
+}
+
+/// As `output` for any size.
+fn output_any(row: &[f64], x: &[f64], road: &[LineSlots], inputs: &Inputs) -> f64 {
+    let (nx, m) = (x.len(), road.len());
+    let from_road: f64 = road
+        .iter()
+        .enumerate()
+        .map(|(j, slots)| {
+            let (value, slope) = inputs.line_at(*slots);
+            row[nx + j] * value + row[nx + m + j] * slope
+        })
+        .sum();
+    dot(&row[..nx], x) + from_road
 }
 
 impl<B: LinearBinding> LinearSlave<B> {
@@ -212,17 +230,18 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         // y = C_x x + D_h h + D_r r (OutputRow::value), without allocating.
         let row = self.row(vr)?;
-        let (nx, m) = (self.x.len(), self.road.len());
-        let road: f64 = self
-            .road
-            .iter()
-            .enumerate()
-            .map(|(j, slots)| {
-                let (value, slope) = inputs.line_at(*slots);
-                row[nx + j] * value + row[nx + m + j] * slope
-            })
-            .sum();
-        Some(state_part(&row[..nx], self.x.as_slice()) + road)
+        let (x, road) = (self.x.as_slice(), self.road.as_slice());
+        macro_rules! sizes {
+            ($(($nx:literal, $m:literal))*) => {
+                match (x.len(), road.len()) {
+                    $(($nx, $m) => output::<$nx, $m>(row, x, road, inputs),)*
+                    _ => output_any(row, x, road, inputs),
+                }
+            };
+        }
+        Some(sizes!((2, 1)(4, 1)(6, 1)(8, 1)(4, 2)(6, 2)(8, 2)(10, 2)(
+            12, 2
+        )(8, 4)(10, 4)(12, 4)(14, 4)))
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
