@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# Builds every FMU binary and packages target/fmu/<modelIdentifier>.fmu.
+# Builds every FMU binary (profile `dist`: LTO, see Cargo.toml) and packages
+# target/fmu/<modelIdentifier>.fmu.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --workspace
-cargo run --release --quiet --bin package
+packages=()
+for crate in fmus/*/Cargo.toml; do
+    packages+=(-p "$(basename "$(dirname "$crate")")")
+done
+cargo build --profile dist "${packages[@]}"
+cargo run --release --quiet --bin package -- dist

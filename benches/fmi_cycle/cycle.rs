@@ -18,7 +18,7 @@ const LOGGED: &[&str] = &[
 ];
 
 /// Road samples the master cycles through (1024, cache resident): a triangle wave of 10 mm.
-fn road_table() -> Vec<[f64; 2]> {
+pub fn road_samples() -> Vec<[f64; 2]> {
     (0..1024)
         .map(|i| {
             let phase = (i % 256) as f64 / 256.0;
@@ -72,7 +72,7 @@ impl<'a> Master<'a> {
                     .any(|v| v.vr == *vr && v.name.ends_with("_dot"))
             })
             .collect();
-        let table = road_table()
+        let table = road_samples()
             .into_iter()
             .map(|[h, slope]| is_rate.iter().map(|r| if *r { slope } else { h }).collect())
             .collect();
@@ -150,6 +150,8 @@ pub struct CycleFigures {
     pub outputs: Vec<String>,
     pub bare_fixed: Sample,
     pub bare_variable: Sample,
+    /// State update plus the logged outputs, in plain Rust.
+    pub bare_update: Sample,
     pub step_fixed: Sample,
     pub cycle_fixed: Sample,
     pub step_variable: Sample,
@@ -166,9 +168,10 @@ pub fn measure(fmu: &Fmu, steps: usize, reps: usize, live: usize) -> CycleFigure
     let bytes_per_instance = (live > 0).then(|| memory(fmu, live));
     let mut bare = Bare::new();
     let mut m = Master::new(fmu);
-    let mut samples = interleaved(6, reps, steps, |kind, n| match kind {
+    let mut samples = interleaved(7, reps, steps, |kind, n| match kind {
         0 => bare.run(n, |_| DT),
         1 => bare.run(n, alternating),
+        6 => bare.run_update(n, |_| DT),
         2 => {
             m.hold_road();
             m.steps(n, |_| DT)
@@ -178,12 +181,14 @@ pub fn measure(fmu: &Fmu, steps: usize, reps: usize, live: usize) -> CycleFigure
             m.steps(n, alternating)
         }
         4 => m.cycles(n, |_| DT),
-        _ => m.cycles(n, alternating),
+        5 => m.cycles(n, alternating),
+        _ => unreachable!(),
     })
     .into_iter();
     let mut next = || samples.next().unwrap();
     let (bare_fixed, bare_variable, step_fixed) = (next(), next(), next());
     let (step_variable, cycle_fixed, cycle_variable) = (next(), next(), next());
+    let bare_update = next();
     // Growth: 1/10 and 10x the steps, interleaved (the long runs fewer times).
     let cycle_short = interleaved(1, reps, steps / 10, |_, n| m.cycles(n, |_| DT)).remove(0);
     let long_reps = reps.div_ceil(3);
@@ -195,6 +200,7 @@ pub fn measure(fmu: &Fmu, steps: usize, reps: usize, live: usize) -> CycleFigure
         outputs,
         bare_fixed,
         bare_variable,
+        bare_update,
         step_fixed,
         cycle_fixed,
         step_variable,

@@ -2,7 +2,8 @@
 //! bare physics step in Rust, plus accuracy per cost, instantiation time and memory per instance.
 //! Prints a Markdown report; `scripts/bench.sh` writes it to bench/RESULTS.md.
 //!
-//! `cargo bench --bench fmi_cycle [-- --quick]` after `bash scripts/build.sh`.
+//! `cargo bench --bench fmi_cycle [-- [--quick] [--only <modelIdentifier>] [--steps <count>]]`
+//! after `bash scripts/build.sh` (`--steps` e.g. for a short run under callgrind).
 
 mod accuracy;
 mod cycle;
@@ -15,11 +16,15 @@ use std::path::Path;
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    let (steps, reps, live) = if quick {
+    let (mut steps, reps, live) = if quick {
         (100_000, 3, 1_000)
     } else {
         (1_000_000, 7, 10_000)
     };
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--steps") {
+        steps = args[i + 1].parse().expect("--steps <count>");
+    }
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
     let mut paths: Vec<_> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e} (run scripts/build.sh first)", dir.display()))
@@ -27,6 +32,10 @@ fn main() {
         .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
         .collect();
     paths.sort();
+    if let Some(i) = args.iter().position(|a| a == "--only") {
+        let id = format!("{}.fmu", args.get(i + 1).expect("--only <modelIdentifier>"));
+        paths.retain(|p| p.ends_with(&id));
+    }
     // QuarterCar2DOF first: its memory figure is taken before anything else grew the heap.
     paths.sort_by_key(|p| !p.ends_with("QuarterCar2DOF.fmu"));
     let mut rows = Vec::new();

@@ -40,6 +40,10 @@ pub fn print(
             pair(&f.bare_variable)
         );
         println!(
+            "| bare update: advance + the 5 logged outputs (QuarterCar2DOF, Rust), beside {id} | | {} | | | |",
+            pair(&f.bare_update)
+        );
+        println!(
             "| {id} | {} | {} | {} | {} | {} |",
             pair(&f.step_fixed),
             pair(&f.cycle_fixed),
@@ -49,12 +53,13 @@ pub fn print(
         );
     }
     println!("\n## Ratios (mins of the same run), set-up and growth\n");
-    println!("| FMU | cycle / bare step | variable / fixed cycle | instantiate + setup + init (us, median) | first fmi2DoStep (us, median) | cycle at 10^{} / 10^{} steps (ns) | ratio |",
+    println!("| FMU | cycle / bare update | cycle / bare advance | variable / fixed cycle | instantiate + setup + init (us, median) | first fmi2DoStep (us, median) | cycle at 10^{} / 10^{} steps (ns) | ratio |",
         (steps as f64 * 10.0).log10().round(), (steps as f64 / 10.0).log10().round());
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for (id, f) in rows {
         println!(
-            "| {id} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} / {:.1} | {:.3} |",
+            "| {id} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} / {:.1} | {:.3} |",
+            f.cycle_fixed.min() / f.bare_update.min(),
             f.cycle_fixed.min() / f.bare_fixed.min(),
             f.cycle_variable.min() / f.cycle_fixed.min(),
             f.init_ns / 1e3,
@@ -105,9 +110,10 @@ fn print_targets(rows: &[(String, CycleFigures)], accuracy: Option<&AccuracyFigu
     println!("\n## Targets (QuarterCar2DOF)\n");
     println!("| target | measured | |");
     println!("|---|---|---|");
-    let cycle = f.cycle_fixed.min() / f.bare_fixed.min();
+    let cycle = f.cycle_fixed.min() / f.bare_update.min();
+    let state_only = f.cycle_fixed.min() / f.bare_fixed.min();
     println!(
-        "| fixed-step cycle <= 3x bare physics step | {cycle:.2}x | {} |",
+        "| fixed-step cycle <= 3x bare physics step (state update + the 5 logged outputs, plain Rust) | {cycle:.2}x ({state_only:.2}x the state update alone) | {} |",
         verdict(cycle <= 3.0)
     );
     let variable = f.cycle_variable.min() / f.cycle_fixed.min();

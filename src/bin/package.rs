@@ -1,5 +1,5 @@
 //! Packages every model: `target/fmu/<modelIdentifier>.fmu` from the cdylibs built by
-//! `cargo build --release --workspace` (or the profile given as the first argument).
+//! `scripts/build.sh` (profile `dist`, given as the first argument; default `release`).
 
 use std::path::PathBuf;
 

@@ -21,9 +21,11 @@ unsafe fn get<S: Slave, T>(
         inst.require(function, phase::READABLE)?;
         let vrs = slice(vr, n, "vr")?;
         let out = slice_mut(out, n, "value")?;
+        inst.prepare_reads(vrs)?;
+        let inputs = inst.inputs();
         for (vr, out) in vrs.iter().zip(out.iter_mut()) {
             let (slot, _) = inst.variable(*vr, kind)?;
-            *out = convert(inst.read(slot)?);
+            *out = convert(inst.read(slot, &inputs)?);
         }
         Ok(Status::Ok)
     })

@@ -56,6 +56,14 @@ pub struct Instance<S: Slave> {
     lines: Vec<(usize, Option<usize>)>,
 }
 
+/// Whether the slave computes variables of this causality (else they are stored values).
+fn is_computed(causality: Causality) -> bool {
+    matches!(
+        causality,
+        Causality::Output | Causality::Local | Causality::CalculatedParameter
+    )
+}
+
 /// Slots of the continuous Real inputs and of the inputs that are their rates.
 fn input_lines<S: Slave>() -> Vec<(usize, Option<usize>)> {
     let description = S::description();
@@ -161,25 +169,35 @@ impl<S: Slave> Instance<S> {
         Ok(())
     }
 
-    /// Current value of the variable in `slot`.
+    /// Configures the slave if reading any of `vrs` needs it (outputs, locals and calculated
+    /// parameters are computed by the slave); unknown references are left to `read`.
+    pub fn prepare_reads(&mut self, vrs: &[u32]) -> Outcome<()> {
+        if self.slave.is_some() {
+            return Ok(());
+        }
+        let description = S::description();
+        let computed = vrs
+            .iter()
+            .filter_map(|vr| description.variable(*vr))
+            .any(|v| is_computed(v.causality));
+        if computed {
+            self.ensure_configured()?;
+        }
+        Ok(())
+    }
+
+    /// Current value of the variable in `slot`, after `prepare_reads`.
     #[inline]
-    pub fn read(&mut self, slot: usize) -> Outcome<f64> {
+    pub fn read(&self, slot: usize, inputs: &Inputs) -> Outcome<f64> {
         let variable = &S::description().variables[slot];
-        let computed = matches!(
-            variable.causality,
-            Causality::Output | Causality::Local | Causality::CalculatedParameter
-        );
-        if !computed {
-            return Ok(self.values[slot]);
+        match variable.causality {
+            Causality::Output | Causality::Local => self
+                .slave
+                .as_ref()
+                .and_then(|slave| slave.evaluate(variable.value_reference, inputs))
+                .ok_or_else(|| error(format!("{} cannot be evaluated", variable.name))),
+            _ => Ok(self.values[slot]),
         }
-        self.ensure_configured()?;
-        if variable.causality == Causality::CalculatedParameter {
-            return Ok(self.values[slot]);
-        }
-        let slave = self.slave.as_ref().expect("configured");
-        slave
-            .evaluate(variable.value_reference, &self.inputs())
-            .ok_or_else(|| error(format!("{} cannot be evaluated", variable.name)))
     }
 
     /// Checks that `value` may be written to the variable in `slot` now.
