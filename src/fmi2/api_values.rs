@@ -88,7 +88,25 @@ pub unsafe fn get_real<S: Slave>(
     n: usize,
     value: *mut fmi2Real,
 ) -> Status {
-    get::<S, f64>(c, "fmi2GetReal", Kind::Real, vr, n, value, |v| v)
+    call::<S>(c, "fmi2GetReal", |inst| {
+        inst.require("fmi2GetReal", phase::READABLE)?;
+        let vrs = slice(vr, n, "vr")?;
+        let out = slice_mut(value, n, "value")?;
+        inst.prepare_reads(vrs)?;
+        // The usual call, a master reading outputs: all of them in one pass of the slave.
+        if inst.all_evaluated(vrs, Kind::Real)? {
+            let slave = inst.slave.as_ref().expect("prepared");
+            if slave.evaluate_into(vrs, &inst.inputs(), out) {
+                return Ok(Status::Ok);
+            }
+        }
+        let inputs = inst.inputs();
+        for (vr, out) in vrs.iter().zip(out.iter_mut()) {
+            let (slot, _) = inst.variable(*vr, Kind::Real)?;
+            *out = inst.read(slot, &inputs)?;
+        }
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety

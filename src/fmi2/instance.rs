@@ -186,6 +186,18 @@ impl<S: Slave> Instance<S> {
         Ok(())
     }
 
+    /// Checks that every one of `vrs` exists with `kind`; true if all are outputs or locals
+    /// (values the slave evaluates) and the slave is configured.
+    #[inline]
+    pub fn all_evaluated(&self, vrs: &[u32], kind: Kind) -> Outcome<bool> {
+        let mut all = self.slave.is_some();
+        for vr in vrs {
+            let (_, v) = self.variable(*vr, kind)?;
+            all &= matches!(v.causality, Causality::Output | Causality::Local);
+        }
+        Ok(all)
+    }
+
     /// Current value of the variable in `slot`, after `prepare_reads`.
     #[inline]
     pub fn read(&self, slot: usize, inputs: &Inputs) -> Outcome<f64> {

@@ -129,6 +129,19 @@ pub trait Slave: Sized + 'static {
     /// Value of output or local `vr` at the current time. `None` if `vr` is not one.
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64>;
 
+    /// `evaluate` for several outputs or locals at once (a master reading its outputs after a
+    /// step); `false` if one of `vrs` is not an output or local. Slaves override it when the
+    /// work they share (gathering the state and the road lines) is worth doing once.
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        for (vr, out) in vrs.iter().zip(out.iter_mut()) {
+            match self.evaluate(*vr, inputs) {
+                Some(value) => *out = value,
+                None => return false,
+            }
+        }
+        true
+    }
+
     /// Advances by `dt` with the inputs given as lines over the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String>;
 

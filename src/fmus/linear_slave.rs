@@ -132,7 +132,35 @@ fn output_any(row: &[f64], x: &[f64], road: &[LineSlots], inputs: &Inputs) -> f6
     dot(&row[..nx], x) + from_road
 }
 
+/// Widest z = [x; h; r] gathered on the stack by `evaluate_into`.
+const MAX_WIDTH: usize = 16;
+
 impl<B: LinearBinding> LinearSlave<B> {
+    /// out_i = row(vrs_i) . z for rows of W entries (W known at compile time: unrolled).
+    #[inline(always)]
+    fn rows_times<const W: usize>(&self, vrs: &[u32], z: &[f64], out: &mut [f64]) -> bool {
+        let z: &[f64; W] = z[..W].try_into().expect("W entries");
+        for (vr, out) in vrs.iter().zip(out) {
+            let Some(row) = self.row(*vr) else {
+                return false;
+            };
+            let row: &[f64; W] = row.try_into().expect("rows of width W");
+            *out = row.iter().zip(z).map(|(a, b)| a * b).sum();
+        }
+        true
+    }
+
+    /// As `rows_times` for any width.
+    fn rows_times_any(&self, vrs: &[u32], z: &[f64], out: &mut [f64]) -> bool {
+        for (vr, out) in vrs.iter().zip(out) {
+            let Some(row) = self.row(*vr) else {
+                return false;
+            };
+            *out = dot(row, z);
+        }
+        true
+    }
+
     /// The output row of `vr` over z = [x; h; r].
     #[inline]
     fn row(&self, vr: u32) -> Option<&[f64]> {
@@ -242,6 +270,31 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         Some(sizes!((2, 1)(4, 1)(6, 1)(8, 1)(4, 2)(6, 2)(8, 2)(10, 2)(
             12, 2
         )(8, 4)(10, 4)(12, 4)(14, 4)))
+    }
+
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        // z = [x; h; r] gathered once, then one dot product per output.
+        let (nx, m) = (self.x.len(), self.road.len());
+        let mut z = [0.0; MAX_WIDTH];
+        if self.width > MAX_WIDTH {
+            return vrs
+                .iter()
+                .zip(out)
+                .all(|(vr, out)| self.evaluate(*vr, inputs).map(|v| *out = v).is_some());
+        }
+        z[..nx].copy_from_slice(self.x.as_slice());
+        for (j, slots) in self.road.iter().enumerate() {
+            (z[nx + j], z[nx + m + j]) = inputs.line_at(*slots);
+        }
+        macro_rules! widths {
+            ($($w:literal)*) => {
+                match self.width {
+                    $($w => self.rows_times::<$w>(vrs, &z, out),)*
+                    _ => self.rows_times_any(vrs, &z[..self.width], out),
+                }
+            };
+        }
+        widths!(4 6 8 10 12 14 16)
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
