@@ -4,7 +4,7 @@ use libc::c_int;
 
 use super::description::{Causality, Kind};
 use super::guard::{call, non_null, slice, slice_mut};
-use super::instance::{error, Failure, Instance, Outcome};
+use super::instance::{error, failure, Failure, Instance, Outcome};
 use super::phase::{self, Phase};
 use super::slave::Slave;
 use super::types::*;
@@ -54,27 +54,37 @@ pub unsafe fn do_step<S: Slave>(
     })
 }
 
+#[inline]
 fn check_step<S: Slave>(inst: &Instance<S>, t: f64, h: f64) -> Outcome<()> {
+    let step_ok = h.is_finite() && h > 0.0;
+    let time_ok = t.is_finite() && (t - inst.time).abs() <= time_tolerance(inst.time, h);
+    let stop_ok = inst
+        .experiment
+        .stop_time
+        .is_none_or(|stop| t + h <= stop + time_tolerance(stop, h));
+    if step_ok && time_ok && stop_ok {
+        Ok(())
+    } else {
+        Err(step_refusal(inst.time, inst.experiment.stop_time, t, h))
+    }
+}
+
+/// Why `check_step` refused a step of `h` from `t` (FMU time `time`).
+#[cold]
+#[inline(never)]
+fn step_refusal(time: f64, stop: Option<f64>, t: f64, h: f64) -> Failure {
     if !(h.is_finite() && h > 0.0) {
-        return Err(error(format!(
+        return error(format!(
             "communicationStepSize {h} must be positive and finite"
-        )));
+        ));
     }
-    if !t.is_finite() || (t - inst.time).abs() > time_tolerance(inst.time, h) {
-        return Err(error(format!(
-            "currentCommunicationPoint {t} does not match the FMU's time {}",
-            inst.time
-        )));
+    if !t.is_finite() || (t - time).abs() > time_tolerance(time, h) {
+        return error(format!(
+            "currentCommunicationPoint {t} does not match the FMU's time {time}"
+        ));
     }
-    if let Some(stop) = inst.experiment.stop_time {
-        if t + h > stop + time_tolerance(stop, h) {
-            return Err(error(format!(
-                "step to {} goes past stopTime {stop}",
-                t + h
-            )));
-        }
-    }
-    Ok(())
+    let stop = stop.unwrap_or(f64::INFINITY);
+    error(format!("step to {} goes past stopTime {stop}", t + h))
 }
 
 /// # Safety
@@ -117,11 +127,10 @@ pub unsafe fn set_real_input_derivatives<S: Slave>(
             inst.derivatives[slot] = Some(values[i]);
         }
         if ignored {
-            return Err(Failure {
-                status: Status::Warning,
-                message: "derivatives of order > 1 are ignored: inputs are lines over a step"
-                    .into(),
-            });
+            return Err(failure(
+                Status::Warning,
+                "derivatives of order > 1 are ignored: inputs are lines over a step".into(),
+            ));
         }
         Ok(Status::Ok)
     })

@@ -92,14 +92,14 @@ pub unsafe fn get_real<S: Slave>(
         inst.require("fmi2GetReal", phase::READABLE)?;
         let vrs = slice(vr, n, "vr")?;
         let out = slice_mut(value, n, "value")?;
-        inst.prepare_reads(vrs)?;
-        // The usual call, a master reading outputs: all of them in one pass of the slave.
-        if inst.all_evaluated(vrs, Kind::Real)? {
-            let slave = inst.slave.as_ref().expect("prepared");
+        // The usual call, a master reading outputs: all of them in one pass of the slave, which
+        // evaluates only Real outputs and locals (checked when it was configured).
+        if let Some(slave) = inst.slave.as_ref() {
             if slave.evaluate_into(vrs, &inst.inputs(), out) {
                 return Ok(Status::Ok);
             }
         }
+        inst.prepare_reads(vrs)?;
         let inputs = inst.inputs();
         for (vr, out) in vrs.iter().zip(out.iter_mut()) {
             let (slot, _) = inst.variable(*vr, Kind::Real)?;

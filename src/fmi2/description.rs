@@ -100,6 +100,22 @@ impl ModelDescription {
         self.slot(vr).map(|s| &self.variables[s])
     }
 
+    /// Checks that a binding evaluates only Real outputs and locals (what fmi2GetReal asks a
+    /// slave for): an error names the first value reference that is not one.
+    pub fn check_evaluated(&self, vrs: impl IntoIterator<Item = u32>) -> Result<(), String> {
+        for vr in vrs {
+            let ok = self.variable(vr).is_some_and(|v| {
+                v.kind == Kind::Real && matches!(v.causality, Causality::Output | Causality::Local)
+            });
+            if !ok {
+                return Err(format!(
+                    "model binding evaluates value reference {vr}, which is not a Real output or local"
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Start values of every variable, by slot (NaN where no start value is defined).
     pub fn start_values(&self) -> Vec<f64> {
         self.variables

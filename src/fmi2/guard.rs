@@ -3,7 +3,7 @@
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::instance::{error, Instance, Outcome, MAGIC};
+use super::instance::{error, Instance, Outcome, Refusal, MAGIC};
 use super::phase::Phase;
 use super::slave::Slave;
 use super::types::{fmi2Component, fmi2String, Status};
@@ -35,22 +35,33 @@ pub unsafe fn call<S: Slave>(
         return Status::Fatal;
     }
     if instance.log.wants_calls() {
-        let state = instance.phase.name();
-        instance.log.message(
-            Status::Ok,
-            "logCalls",
-            &format!("{function} in state {state}"),
-        );
+        log_call(instance, function);
     }
-    let result = catch_unwind(AssertUnwindSafe(|| body(&mut *instance)));
-    let failure = match result {
-        Ok(Ok(status)) => return status,
-        Ok(Err(failure)) => failure,
-        Err(panic) => error(format!(
-            "internal error (please report): {}",
-            panic_text(panic.as_ref())
-        )),
-    };
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
+        Ok(Ok(status)) => status,
+        Ok(Err(failure)) => refused(instance, function, &failure),
+        Err(panic) => {
+            let text = panic_text(panic.as_ref());
+            let failure = error(format!("internal error (please report): {text}"));
+            refused(instance, function, &failure)
+        }
+    }
+}
+
+/// logCalls: the function and the state it was called in.
+#[cold]
+#[inline(never)]
+fn log_call<S: Slave>(instance: &Instance<S>, function: &str) {
+    let state = instance.phase.name();
+    let message = format!("{function} in state {state}");
+    instance.log.message(Status::Ok, "logCalls", &message);
+}
+
+/// Logs a refused call and moves the instance to the Error (Fatal) state on fmi2Error
+/// (fmi2Fatal); returns the status for the master.
+#[cold]
+#[inline(never)]
+fn refused<S: Slave>(instance: &mut Instance<S>, function: &str, failure: &Refusal) -> Status {
     let category = if failure.status >= Status::Error {
         "logStatusError"
     } else {

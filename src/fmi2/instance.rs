@@ -11,16 +11,25 @@ use super::types::Status;
 
 /// A refused call: the status to return and the message for the master's logger.
 #[derive(Debug)]
-pub struct Failure {
+pub struct Refusal {
     pub status: Status,
     pub message: String,
 }
 
+/// Boxed, so that `Outcome` stays two words and the calls that succeed move little.
+pub type Failure = Box<Refusal>;
+
+/// A failure with `status` (cold: the calls that succeed never build one).
+#[cold]
+#[inline(never)]
+pub fn failure(status: Status, message: String) -> Failure {
+    Box::new(Refusal { status, message })
+}
+
+/// An fmi2Error failure.
+#[cold]
 pub fn error(message: impl Into<String>) -> Failure {
-    Failure {
-        status: Status::Error,
-        message: message.into(),
-    }
+    failure(Status::Error, message.into())
 }
 
 pub type Outcome<T = Status> = Result<T, Failure>;
@@ -54,6 +63,35 @@ pub struct Instance<S: Slave> {
     pub snapshots: HashSet<usize>,
     /// Continuous inputs (slot) and the slot of their rate input, if any.
     lines: Vec<(usize, Option<usize>)>,
+}
+
+/// A function called in a phase that does not allow it.
+#[cold]
+#[inline(never)]
+fn phase_refusal(function: &str, phase: Phase) -> Failure {
+    error(format!(
+        "{function} is not allowed in state {}",
+        phase.name()
+    ))
+}
+
+/// `vr` is unknown or not of `kind`.
+#[cold]
+#[inline(never)]
+fn variable_refusal(description: &ModelDescription, vr: u32, kind: Kind) -> Failure {
+    match description.variable(vr) {
+        None => error(format!("unknown value reference {vr}")),
+        Some(v) => error(format!(
+            "variable {} (value reference {vr}) is {:?}, not {kind:?}",
+            v.name, v.kind
+        )),
+    }
+}
+
+/// `value` within the variable's declared [min, max].
+#[inline]
+fn in_range(v: &Variable, value: f64) -> bool {
+    v.min.is_none_or(|lo| value >= lo) && v.max.is_none_or(|hi| value <= hi)
 }
 
 /// Whether the slave computes variables of this causality (else they are stored values).
@@ -105,14 +143,12 @@ impl<S: Slave> Instance<S> {
     }
 
     /// Refuses the call unless the instance is in one of `allowed`.
+    #[inline]
     pub fn require(&self, function: &str, allowed: Phases) -> Outcome<()> {
         if self.phase.is_in(allowed) {
             Ok(())
         } else {
-            Err(error(format!(
-                "{function} is not allowed in state {}",
-                self.phase.name()
-            )))
+            Err(phase_refusal(function, self.phase))
         }
     }
 
@@ -129,17 +165,12 @@ impl<S: Slave> Instance<S> {
     #[inline]
     pub fn variable(&self, vr: u32, kind: Kind) -> Outcome<(usize, &'static Variable)> {
         let description = S::description();
-        let slot = description
-            .slot(vr)
-            .ok_or_else(|| error(format!("unknown value reference {vr}")))?;
-        let variable = &description.variables[slot];
-        if variable.kind != kind {
-            return Err(error(format!(
-                "variable {} (value reference {vr}) is {:?}, not {kind:?}",
-                variable.name, variable.kind
-            )));
+        match description.slot(vr) {
+            Some(slot) if description.variables[slot].kind == kind => {
+                Ok((slot, &description.variables[slot]))
+            }
+            _ => Err(variable_refusal(description, vr, kind)),
         }
-        Ok((slot, variable))
     }
 
     /// Builds the slave from the current values if it is missing.
@@ -186,18 +217,6 @@ impl<S: Slave> Instance<S> {
         Ok(())
     }
 
-    /// Checks that every one of `vrs` exists with `kind`; true if all are outputs or locals
-    /// (values the slave evaluates) and the slave is configured.
-    #[inline]
-    pub fn all_evaluated(&self, vrs: &[u32], kind: Kind) -> Outcome<bool> {
-        let mut all = self.slave.is_some();
-        for vr in vrs {
-            let (_, v) = self.variable(*vr, kind)?;
-            all &= matches!(v.causality, Causality::Output | Causality::Local);
-        }
-        Ok(all)
-    }
-
     /// Current value of the variable in `slot`, after `prepare_reads`.
     #[inline]
     pub fn read(&self, slot: usize, inputs: &Inputs) -> Outcome<f64> {
@@ -216,35 +235,49 @@ impl<S: Slave> Instance<S> {
     #[inline]
     pub fn check_write(&self, slot: usize, value: f64) -> Outcome<()> {
         let v = &S::description().variables[slot];
-        let allowed = match self.phase {
+        if self.may_set(v) && value.is_finite() && in_range(v, value) {
+            Ok(())
+        } else {
+            Err(self.write_refusal(v, value))
+        }
+    }
+
+    /// Whether `v` may be set in the current phase (FMI 2.0 section 2.2.7).
+    #[inline]
+    fn may_set(&self, v: &Variable) -> bool {
+        match self.phase {
             Phase::Instantiated | Phase::InitializationMode => v.settable_before_init(),
             Phase::StepComplete => v.settable_after_init(),
             _ => false,
-        };
-        if !allowed {
-            return Err(error(format!(
-                "variable {} ({:?}, {:?}) cannot be set in state {}",
-                v.name,
-                v.causality,
-                v.variability,
-                self.phase.name()
-            )));
+        }
+    }
+
+    /// Why `check_write` refused `value` for `v`.
+    #[cold]
+    #[inline(never)]
+    fn write_refusal(&self, v: &Variable, value: f64) -> Failure {
+        if !self.may_set(v) {
+            let (c, var, phase) = (v.causality, v.variability, self.phase.name());
+            return error(format!(
+                "variable {} ({c:?}, {var:?}) cannot be set in state {phase}",
+                v.name
+            ));
         }
         if !value.is_finite() {
-            return Err(error(format!("value {value} for {} is not finite", v.name)));
+            return error(format!("value {value} for {} is not finite", v.name));
         }
-        if v.min.is_some_and(|lo| value < lo) || v.max.is_some_and(|hi| value > hi) {
-            return Err(error(format!(
-                "value {value} for {} is outside [{}, {}]",
-                v.name,
-                v.min.unwrap_or(f64::NEG_INFINITY),
-                v.max.unwrap_or(f64::INFINITY)
-            )));
-        }
-        Ok(())
+        let (lo, hi) = (
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY),
+        );
+        error(format!(
+            "value {value} for {} is outside [{lo}, {hi}]",
+            v.name
+        ))
     }
 
     /// Writes checked values; a parameter or start value invalidates the configured slave.
+    #[inline]
     pub fn write(&mut self, slot: usize, value: f64) {
         let v = &S::description().variables[slot];
         self.values[slot] = value;
@@ -258,6 +291,7 @@ impl<S: Slave> Instance<S> {
     }
 
     /// A tunable parameter changed during the simulation: rebuild, keeping the dynamic state.
+    #[cold]
     fn retune(&mut self) {
         let state = self.slave.as_ref().map(S::save_state);
         self.slave = None;

@@ -132,33 +132,41 @@ fn output_any(row: &[f64], x: &[f64], road: &[LineSlots], inputs: &Inputs) -> f6
     dot(&row[..nx], x) + from_road
 }
 
-/// Widest z = [x; h; r] gathered on the stack by `evaluate_into`.
-const MAX_WIDTH: usize = 16;
-
 impl<B: LinearBinding> LinearSlave<B> {
-    /// out_i = row(vrs_i) . z for rows of W entries (W known at compile time: unrolled).
+    /// out_i = row(vrs_i) . z, z = [x; h; r] of W = NX + 2 M entries, sizes known at compile
+    /// time (unrolled, no loop over z).
     #[inline(always)]
-    fn rows_times<const W: usize>(&self, vrs: &[u32], z: &[f64], out: &mut [f64]) -> bool {
-        let z: &[f64; W] = z[..W].try_into().expect("W entries");
+    fn outputs_of<const NX: usize, const M: usize, const W: usize>(
+        &self,
+        vrs: &[u32],
+        inputs: &Inputs,
+        out: &mut [f64],
+    ) -> bool {
+        let x: &[f64; NX] = self.x.as_slice().try_into().expect("NX states");
+        let road: &[LineSlots; M] = self.road.as_slice().try_into().expect("M road inputs");
+        let mut z = [0.0; W];
+        z[..NX].copy_from_slice(x);
+        for (j, slots) in road.iter().enumerate() {
+            (z[NX + j], z[NX + M + j]) = inputs.line_at(*slots);
+        }
         for (vr, out) in vrs.iter().zip(out) {
-            let Some(row) = self.row(*vr) else {
+            let Some(row) = self.row_of_width::<W>(*vr) else {
                 return false;
             };
-            let row: &[f64; W] = row.try_into().expect("rows of width W");
-            *out = row.iter().zip(z).map(|(a, b)| a * b).sum();
+            *out = row.iter().zip(&z).map(|(a, b)| a * b).sum();
         }
         true
     }
 
-    /// As `rows_times` for any width.
-    fn rows_times_any(&self, vrs: &[u32], z: &[f64], out: &mut [f64]) -> bool {
-        for (vr, out) in vrs.iter().zip(out) {
-            let Some(row) = self.row(*vr) else {
-                return false;
-            };
-            *out = dot(row, z);
+    /// `row` when the width W is known at compile time.
+    #[inline(always)]
+    fn row_of_width<const W: usize>(&self, vr: u32) -> Option<&[f64; W]> {
+        let row = *self.row_of_vr.get(vr as usize)?;
+        if row == NO_ROW {
+            return None;
         }
-        true
+        let start = row as usize * W;
+        self.rows.get(start..start + W)?.try_into().ok()
     }
 
     /// The output row of `vr` over z = [x; h; r].
@@ -224,6 +232,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
 
     fn configure(values: &Values, _tolerance: Option<f64>) -> Result<Self, String> {
         let setup = B::build(values)?;
+        B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr))?;
         setup.system.validate()?;
         let space = setup.system.state_space();
         let h0 = DVector::from_iterator(
@@ -273,28 +282,20 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
-        // z = [x; h; r] gathered once, then one dot product per output.
+        // z = [x; h; r] gathered once, then one dot product per output; unrolled for the sizes
+        // of these models (states, road inputs).
         let (nx, m) = (self.x.len(), self.road.len());
-        let mut z = [0.0; MAX_WIDTH];
-        if self.width > MAX_WIDTH {
-            return vrs
-                .iter()
-                .zip(out)
-                .all(|(vr, out)| self.evaluate(*vr, inputs).map(|v| *out = v).is_some());
-        }
-        z[..nx].copy_from_slice(self.x.as_slice());
-        for (j, slots) in self.road.iter().enumerate() {
-            (z[nx + j], z[nx + m + j]) = inputs.line_at(*slots);
-        }
-        macro_rules! widths {
-            ($($w:literal)*) => {
-                match self.width {
-                    $($w => self.rows_times::<$w>(vrs, &z, out),)*
-                    _ => self.rows_times_any(vrs, &z[..self.width], out),
+        macro_rules! sizes {
+            ($(($nx:literal, $m:literal))*) => {
+                match (nx, m) {
+                    $(($nx, $m) => self.outputs_of::<$nx, $m, { $nx + 2 * $m }>(vrs, inputs, out),)*
+                    _ => vrs.iter().zip(out).all(|(vr, out)| {
+                        self.evaluate(*vr, inputs).map(|v| *out = v).is_some()
+                    }),
                 }
             };
         }
-        widths!(4 6 8 10 12 14 16)
+        sizes!((2, 1)(4, 1)(6, 1)(8, 1)(4, 2)(6, 2)(8, 2)(10, 2)(12, 2))
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {

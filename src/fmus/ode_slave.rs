@@ -181,6 +181,7 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
 
     fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
         let setup = B::build(values)?;
+        B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr))?;
         let n = setup.model.dimension();
         if setup.x0.len() != n || setup.x0.iter().any(|v| !v.is_finite()) {
             return Err(format!("the initial state must be {n} finite values"));
