@@ -302,11 +302,16 @@ impl<S: Slave> Instance<S> {
     }
 
     /// Inputs move along their lines during a step.
+    #[inline]
     pub fn advance_inputs(&mut self, dt: f64) {
+        let (values, derivatives) = (&mut self.values, &self.derivatives);
         for &(slot, rate) in &self.lines {
-            let slope =
-                self.derivatives[slot].unwrap_or_else(|| rate.map_or(0.0, |r| self.values[r]));
-            self.values[slot] += slope * dt;
+            let slope = match (derivatives[slot], rate) {
+                (Some(derivative), _) => derivative,
+                (None, Some(rate)) => values[rate],
+                (None, None) => continue, // a held input (a rate input itself, say)
+            };
+            values[slot] += slope * dt;
         }
     }
 
