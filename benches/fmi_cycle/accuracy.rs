@@ -207,10 +207,12 @@ pub fn measure(fmu: &Fmu, reps: usize) -> AccuracyFigures {
     let fmu_ns_per_second = cost(reps, seconds, || {
         black_box(drive(fmu, &road, passes));
     });
-    let mut rk4_step = GRID;
-    let mut rk4_error = relative_error(&rk4(&road, rk4_step), &reference);
+    // The largest RK4 step that keeps the kinks of the road on step boundaries (10 ms / k)
+    // and reaches 1e-9 of the peak: k = 1, 2, 3, ... until it does.
+    let (mut rk4_step, mut rk4_error, mut substeps) = (GRID, f64::INFINITY, 0);
     while rk4_error >= 1e-9 {
-        rk4_step /= 2.0;
+        substeps += 1;
+        rk4_step = GRID / substeps as f64;
         rk4_error = relative_error(&rk4(&road, rk4_step), &reference);
     }
     let one_pass = SEGMENTS as f64 * GRID;

@@ -29,7 +29,16 @@ pub fn print(
         "Fixed step dt = 1 ms; variable step alternates {a} ms and {b} ms. Cycle = fmi2SetReal of"
     );
     println!(
-        "every road input + fmi2DoStep + fmi2GetReal of the logged outputs, through the C API.\n"
+        "every road input + fmi2DoStep + fmi2GetReal of the logged outputs, through the C API."
+    );
+    println!(
+        "Bare physics, in plain Rust on QuarterCar2DOF's own structures: the state update alone"
+    );
+    println!(
+        "(`ExactStepper::advance`), and the update a plain simulation does per step: the state"
+    );
+    println!(
+        "update plus the same five outputs, from the same road samples (the cycle's baseline).\n"
     );
     println!("| FMU | fmi2DoStep, fixed | cycle, fixed | fmi2DoStep, variable | cycle, variable | logged outputs |");
     println!("|---|---|---|---|---|---|");
