@@ -1,7 +1,8 @@
 //! The demonstration of the main job: every packaged FMU in `target/fmu/` is loaded through the
 //! `fmi` crate (a real FMI importer: unzip, dlopen, fmi2Instantiate ...) and driven over the
-//! built-in default road, the Example 26.2 bump (h0 = 0.1 m, 0.3 m long, 30 m/s). The quarter cars
-//! are compared with the chapter, and QuarterCar2DOF is swept harmonically against Eq. 26.24.
+//! built-in default road: the Example 26.2 bump (h0 = 0.1 m, 0.3 m long, 30 m/s) under the
+//! wheels, the rear axle l/V after the front; the roll models over the Example 26.11 ramp to a
+//! 5 deg transverse slope in 10 m. QuarterCar2DOF is also swept harmonically against Eq. 26.24.
 
 use std::path::{Path, PathBuf};
 
@@ -17,6 +18,17 @@ const BUMP_LENGTH: f64 = 0.3;
 const DT: f64 = 1e-4;
 
 type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+/// Example 26.11: a ramp to a 5 deg transverse slope over 10 m, at 30 m/s.
+const SLOPE: f64 = 5.0 * std::f64::consts::PI / 180.0;
+const RAMP_LENGTH: f64 = 10.0;
+/// Wheelbase of the Example 26.7 vehicle (a + b), for the roll models, which have none.
+const EXAMPLE_26_7_WHEELBASE: f64 = 2.66;
+
+/// Transverse slope of the Example 26.11 ramp (Eq. 26.125) at an axle reaching it at `t0`.
+fn ramp(t: f64, t0: f64) -> f64 {
+    SLOPE * ((t - t0) * SPEED / RAMP_LENGTH).clamp(0.0, 1.0)
+}
 
 /// Road height of the Example 26.2 bump (Eq. 26.19) under a contact point reached at `t0`.
 fn bump(t: f64, t0: f64) -> f64 {
@@ -59,10 +71,16 @@ impl Fmu {
         Ok(out[0])
     }
 
+    /// Whether the road inputs are transverse slopes (the roll models).
+    fn is_roll(&self) -> bool {
+        self.vr("road.front.alpha").is_some()
+    }
+
     /// Height inputs (not ending in `_dot`), each with its rate input and arrival delay.
     fn road_inputs(&mut self, speed: f64) -> Result<Vec<(u32, Option<u32>, f64)>> {
         let wheelbase = match self.vr("wheelbase") {
             Some(vr) => self.get(vr)?,
+            None if self.is_roll() => EXAMPLE_26_7_WHEELBASE,
             None => 0.0,
         };
         let vars = &self.import.model_description().model_variables.variables;
@@ -119,18 +137,34 @@ fn fmu_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu")
 }
 
-fn bump_all() -> Result<()> {
-    println!("Built-in default road: Example 26.2 bump, h0 = {BUMP_HEIGHT} m, {BUMP_LENGTH} m long, V = {SPEED} m/s, dt = {DT} s");
+fn drive_all() -> Result<()> {
+    println!("Built-in default road: Example 26.2 bump, h0 = {BUMP_HEIGHT} m, {BUMP_LENGTH} m long, V = {SPEED} m/s, dt = {DT} s;");
+    println!("roll models: Example 26.11 ramp to 5 deg in {RAMP_LENGTH} m. The rear axle meets the road l/V after the front.");
     for description in ride_comfort::generated::ALL {
         let id = description.model_identifier;
         let mut fmu = Fmu::load(&fmu_dir().join(format!("{id}.fmu")))?;
-        let peaks = fmu.run(|t, delay| bump(t, 0.1 + delay), 1.5)?;
-        println!("\n{id}: peak |output| over 1.5 s");
+        let roll = fmu.is_roll();
+        let duration = if roll { 6.0 } else { 1.5 };
+        let peaks = if roll {
+            fmu.run(|t, delay| ramp(t, 0.1 + delay), duration)?
+        } else {
+            fmu.run(|t, delay| bump(t, 0.1 + delay), duration)?
+        };
+        println!("\n{id}: peak |output| over {duration} s");
         for (name, peak) in peaks {
             println!("  {name:<32} {peak:>12.6}");
         }
         if id == "QuarterCar1DOF" {
             println!("  chapter (Example 26.2): maximum body displacement about 6 mm");
+        }
+        if roll {
+            let gain = fmu.get(fmu.vr("roll_gain_on_slope").expect("roll gain"))?;
+            let roll_now = fmu.get(fmu.vr("body.roll").expect("body.roll"))?;
+            println!(
+                "  body.roll after {duration} s: {:.4} deg; steady state by Eq. 26.122 (linearised): {:.4} deg",
+                roll_now.to_degrees(),
+                (gain * SLOPE).to_degrees()
+            );
         }
     }
     Ok(())
@@ -178,6 +212,6 @@ fn harmonic_sweep() -> Result<()> {
 }
 
 fn main() -> Result<()> {
-    bump_all()?;
+    drive_all()?;
     harmonic_sweep()
 }
