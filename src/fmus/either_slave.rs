@@ -56,6 +56,10 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
         both!(self, s => s.evaluate(vr, inputs))
     }
 
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        both!(self, s => s.evaluate_into(vrs, inputs, out))
+    }
+
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         both!(self, s => s.step(dt, inputs))
     }
