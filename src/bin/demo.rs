@@ -170,6 +170,9 @@ fn drive_all() -> Result<()> {
     Ok(())
 }
 
+/// Communication steps per period of the harmonic sweep.
+const STEPS_PER_PERIOD: usize = 20_000;
+
 /// QuarterCar2DOF under h = h0 sin(w t): steady-state |z_s / h0| against Eq. 26.24.
 fn harmonic_sweep() -> Result<()> {
     let car = QuarterCar2Dof::example_26_3();
@@ -179,36 +182,41 @@ fn harmonic_sweep() -> Result<()> {
         "f [Hz]", "FMU |zs/h|", "Eq. 26.24", "rel. diff"
     );
     for f in [0.5, 1.0, 1.42, 2.0, 5.0, 11.28, 20.0] {
-        let omega = 2.0 * std::f64::consts::PI * f;
-        let mut fmu = Fmu::load(&fmu_dir().join("QuarterCar2DOF.fmu"))?;
-        let (h, hd, z) = (
-            fmu.vr("road.h").unwrap(),
-            fmu.vr("road.h_dot").unwrap(),
-            fmu.vr("body.z").unwrap(),
-        );
-        let period = 1.0 / f;
-        let dt = period / 2000.0;
-        let settle = (12.0 / f).max(8.0); // transients (damping ratio 0.43 body, faster wheel) below 1e-9
-        let (mut t, mut peak) = (0.0, 0.0f64);
-        let mut i = 0usize;
-        while t < settle + period {
-            let (a, b) = ((omega * t).sin(), (omega * (t + dt)).sin());
-            fmu.instance.set_real(&[h, hd], &[a, (b - a) / dt])?;
-            fmu.instance.do_step(t, dt, true)?;
-            i += 1;
-            t = i as f64 * dt;
-            if t >= settle {
-                peak = peak.max(fmu.get(z)?.abs());
-            }
-        }
-        let exact = car.body_amplification(omega);
+        let amplitude = steady_amplitude(2.0 * std::f64::consts::PI * f)?;
+        let exact = car.body_amplification(2.0 * std::f64::consts::PI * f);
         println!(
-            "  {f:>8.2} {peak:>14.8} {exact:>14.8} {:>10.1e}",
-            (peak - exact).abs() / exact
+            "  {f:>8.2} {amplitude:>14.10} {exact:>14.10} {:>10.1e}",
+            (amplitude - exact).abs() / exact
         );
     }
-    println!("  (the FMU sees the sine as chords of 1/2000 period: relative error ~ (w dt)^2 / 8 ~ 1e-6)");
+    println!("  (the FMU sees the sine as chords of 1/{STEPS_PER_PERIOD} period: relative error ~ (w dt)^2 / 12 ~ 1e-8)");
     Ok(())
+}
+
+/// Amplitude of body.z over the last whole period, by a Fourier fit (exact for a sinusoid),
+/// after transients have decayed (the slowest decays at about 3.8 1/s: e^-30 after 8 s).
+fn steady_amplitude(omega: f64) -> Result<f64> {
+    let mut fmu = Fmu::load(&fmu_dir().join("QuarterCar2DOF.fmu"))?;
+    let (h, hd) = (fmu.vr("road.h").unwrap(), fmu.vr("road.h_dot").unwrap());
+    let z = fmu.vr("body.z").unwrap();
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let dt = period / STEPS_PER_PERIOD as f64;
+    let settle = (8.0 / period).ceil() as usize * STEPS_PER_PERIOD;
+    let (mut s, mut c) = (0.0, 0.0);
+    for i in 0..settle + STEPS_PER_PERIOD {
+        let (t0, t1) = (i as f64 * dt, (i + 1) as f64 * dt);
+        let (a, b) = ((omega * t0).sin(), (omega * t1).sin());
+        fmu.instance.set_real(&[h, hd], &[a, (b - a) / dt])?;
+        fmu.instance.do_step(t0, dt, true)?;
+        if i >= settle {
+            let value = fmu.get(z)?;
+            (s, c) = (
+                s + value * (omega * t1).sin(),
+                c + value * (omega * t1).cos(),
+            );
+        }
+    }
+    Ok(2.0 / STEPS_PER_PERIOD as f64 * (s * s + c * c).sqrt())
 }
 
 fn main() -> Result<()> {
