@@ -6,7 +6,7 @@ use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch2DOF::{vr, DESCRIPTION};
-use crate::models::half_car::{HalfCar2Dof, HalfCarSummary, Interconnection};
+use crate::models::half_car::{BeamMotion, HalfCar2Dof, HalfCarSummary, Interconnection};
 
 pub struct HalfCarPitch2DofFmu;
 

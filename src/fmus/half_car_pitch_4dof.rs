@@ -6,7 +6,7 @@ use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch4DOF::{vr, DESCRIPTION};
 use crate::models::checks::hz;
-use crate::models::half_car::{Axle, HalfCar4Dof, HalfCarSummary};
+use crate::models::half_car::{Axle, BeamMotion, HalfCar4Dof, HalfCarSummary};
 
 pub struct HalfCarPitch4DofFmu;
 

@@ -1,5 +1,7 @@
 //! The sprung body of the half-car (section 26.5.1) and one axle's suspension.
 
+use super::modes::{HEAVE, PITCH};
+use crate::linear::Observation;
 use crate::models::checks::{non_negative, positive};
 
 /// Rigid sprung mass pitching about its centre of mass.
@@ -99,6 +101,36 @@ pub fn pitch_center_distance(
 ) -> f64 {
     let (k1, k2) = (front.spring_stiffness, rear.spring_stiffness);
     (body.front_distance * k1 - body.rear_distance * k2) / (k1 + k2)
+}
+
+/// Motions of the beam, common to the half-car models: Z_s and theta are their coordinates
+/// `HEAVE` and `PITCH` (Eq. 26.67), and a point x ahead of the centre of mass moves by
+/// Z_s - x theta.
+pub trait BeamMotion {
+    /// Coordinates of the model.
+    const DOFS: usize;
+    /// Road inputs of the model (front and rear).
+    const INPUTS: usize = 2;
+
+    fn observe() -> Observation {
+        Observation::zero(Self::DOFS, Self::INPUTS)
+    }
+    /// Z_s - x theta at a point x ahead of the centre of mass (Eq. 26.67 for x = a, -b).
+    fn point_displacement(x: f64) -> Observation {
+        Self::observe().q(HEAVE, 1.0).q(PITCH, -x)
+    }
+    fn point_velocity(x: f64) -> Observation {
+        Self::observe().qd(HEAVE, 1.0).qd(PITCH, -x)
+    }
+    fn point_acceleration(x: f64) -> Observation {
+        Self::observe().qdd(HEAVE, 1.0).qdd(PITCH, -x)
+    }
+    fn heave_acceleration() -> Observation {
+        Self::observe().qdd(HEAVE, 1.0)
+    }
+    fn pitch_acceleration() -> Observation {
+        Self::observe().qdd(PITCH, 1.0)
+    }
 }
 
 #[cfg(test)]

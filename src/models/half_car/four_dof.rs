@@ -5,7 +5,7 @@
 
 use nalgebra::{dmatrix, DMatrix};
 
-use super::body::{AxleSuspension, PitchBody};
+use super::body::{AxleSuspension, BeamMotion, PitchBody};
 use super::modes::{HEAVE as Z, PITCH as T};
 use crate::linear::{Observation, SecondOrderSystem};
 use crate::models::checks::{non_negative, positive};
@@ -120,26 +120,6 @@ impl HalfCar4Dof {
         }
     }
 
-    fn observe() -> Observation {
-        Observation::zero(4, 2)
-    }
-
-    /// Z_s - x theta at a point x ahead of the centre of mass (Eq. 26.67).
-    pub fn point_displacement(x: f64) -> Observation {
-        Self::observe().q(Z, 1.0).q(T, -x)
-    }
-    pub fn point_velocity(x: f64) -> Observation {
-        Self::observe().qd(Z, 1.0).qd(T, -x)
-    }
-    pub fn point_acceleration(x: f64) -> Observation {
-        Self::observe().qdd(Z, 1.0).qdd(T, -x)
-    }
-    pub fn heave_acceleration() -> Observation {
-        Self::observe().qdd(Z, 1.0)
-    }
-    pub fn pitch_acceleration() -> Observation {
-        Self::observe().qdd(T, 1.0)
-    }
     pub fn wheel_acceleration(j: usize) -> Observation {
         Self::observe().qdd(wheel(j), 1.0)
     }
@@ -191,6 +171,10 @@ impl HalfCar4Dof {
             (omegas[3], omegas[2])
         }
     }
+}
+
+impl BeamMotion for HalfCar4Dof {
+    const DOFS: usize = 4;
 }
 
 #[cfg(test)]

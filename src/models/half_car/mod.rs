@@ -12,7 +12,7 @@ pub mod modes;
 pub mod summary;
 pub mod two_dof;
 
-pub use body::{AxleSuspension, PitchBody};
+pub use body::{AxleSuspension, BeamMotion, PitchBody};
 pub use four_dof::{Axle, HalfCar4Dof};
 pub use modes::{BodyModes, OlleyCriteria};
 pub use summary::HalfCarSummary;

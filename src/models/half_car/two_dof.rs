@@ -4,7 +4,7 @@
 
 use nalgebra::{dmatrix, DMatrix};
 
-use super::body::{AxleSuspension, PitchBody};
+use super::body::{AxleSuspension, BeamMotion, PitchBody};
 use super::modes::{HEAVE as Z, PITCH as T};
 use crate::linear::{Observation, SecondOrderSystem};
 use crate::models::checks::non_negative;
@@ -142,26 +142,6 @@ impl HalfCar2Dof {
         }
     }
 
-    fn observe() -> Observation {
-        Observation::zero(2, 2)
-    }
-
-    /// Z_s - x theta at a point x ahead of the centre of mass (Eq. 26.67 for x = a, -b).
-    pub fn point_displacement(x: f64) -> Observation {
-        Self::observe().q(Z, 1.0).q(T, -x)
-    }
-    pub fn point_velocity(x: f64) -> Observation {
-        Self::observe().qd(Z, 1.0).qd(T, -x)
-    }
-    pub fn point_acceleration(x: f64) -> Observation {
-        Self::observe().qdd(Z, 1.0).qdd(T, -x)
-    }
-    pub fn heave_acceleration() -> Observation {
-        Self::observe().qdd(Z, 1.0)
-    }
-    pub fn pitch_acceleration() -> Observation {
-        Self::observe().qdd(T, 1.0)
-    }
     /// Longitudinal position of axle `j` ahead of the centre of mass.
     fn axle_position(&self, j: usize) -> f64 {
         [self.body.front_distance, -self.body.rear_distance][j]
@@ -218,6 +198,10 @@ impl HalfCar2Dof {
             hdot: s.hdot + i.hdot,
         }
     }
+}
+
+impl BeamMotion for HalfCar2Dof {
+    const DOFS: usize = 2;
 }
 
 #[cfg(test)]
