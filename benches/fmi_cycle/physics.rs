@@ -29,8 +29,8 @@ impl Bare {
             car.body_displacement(),
             car.body_acceleration(),
             car.wheel_displacement(),
-            car.suspension_deflection(),
-            car.tire_force(),
+            car.suspension().deflection(),
+            car.tire().force(),
         ];
         let rows = logged
             .iter()

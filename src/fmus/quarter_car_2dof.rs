@@ -35,20 +35,18 @@ impl LinearBinding for QuarterCar2DofFmu {
         car.validate()?;
         let system = car.system();
         let (omegas, _) = system.undamped_modes();
+        let (suspension, tire) = (car.suspension(), car.tire());
         Ok(LinearSetup::new(system)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
             .state(1, vr::WHEEL_Z, vr::WHEEL_V, v)
             .output(vr::BODY_A, car.body_acceleration())
             .output(vr::WHEEL_A, car.wheel_acceleration())
-            .output(vr::SUSPENSION_DEFLECTION, car.suspension_deflection())
-            .output(
-                vr::SUSPENSION_DEFLECTION_RATE,
-                car.suspension_deflection_rate(),
-            )
-            .output(vr::SUSPENSION_SPRING_FORCE, car.spring_force())
-            .output(vr::SUSPENSION_DAMPER_FORCE, car.damper_force())
-            .output(vr::TIRE_DEFLECTION, car.tire_deflection())
-            .output(vr::TIRE_FORCE, car.tire_force())
+            .output(vr::SUSPENSION_DEFLECTION, suspension.deflection())
+            .output(vr::SUSPENSION_DEFLECTION_RATE, suspension.deflection_rate())
+            .output(vr::SUSPENSION_SPRING_FORCE, suspension.spring_force())
+            .output(vr::SUSPENSION_DAMPER_FORCE, suspension.damper_force())
+            .output(vr::TIRE_DEFLECTION, tire.deflection())
+            .output(vr::TIRE_FORCE, tire.force())
             .calculated(vr::NATURAL_FREQUENCY_1, hz(omegas[0]))
             .calculated(vr::NATURAL_FREQUENCY_2, hz(omegas[1]))
             .calculated(vr::DAMPING_RATIO, car.damping_ratio())

@@ -5,6 +5,7 @@
 use nalgebra::{dmatrix, DMatrix};
 
 use super::kinematics::SuspensionKinematics;
+use super::links::{Contact, Link};
 use crate::linear::{Observation, SecondOrderSystem};
 use crate::models::checks::{non_negative, positive};
 
@@ -105,31 +106,26 @@ impl QuarterCar2Dof {
     pub fn wheel_acceleration(&self) -> Observation {
         Self::observe().qdd(U, 1.0)
     }
-    /// z_u - z_s, positive in jounce.
-    pub fn suspension_deflection(&self) -> Observation {
-        Self::observe().q(U, 1.0).q(S, -1.0)
+    /// The suspension at the wheel: wheel rate K gamma and damping c delta between body and
+    /// wheel (Eqs. 26.60, 26.65); its deflection z_u - z_s is positive in jounce.
+    pub fn suspension(&self) -> Link {
+        Link {
+            dofs: 2,
+            upper: S,
+            lower: U,
+            stiffness: self.wheel_rate(),
+            damping: self.wheel_damping(),
+        }
     }
-    pub fn suspension_deflection_rate(&self) -> Observation {
-        Self::observe().qd(U, 1.0).qd(S, -1.0)
-    }
-    /// K gamma (z_u - z_s)
-    pub fn spring_force(&self) -> Observation {
-        let k = self.wheel_rate();
-        Self::observe().q(U, k).q(S, -k)
-    }
-    /// c delta (z_u' - z_s')
-    pub fn damper_force(&self) -> Observation {
-        let c = self.wheel_damping();
-        Self::observe().qd(U, c).qd(S, -c)
-    }
-    /// h - z_u, positive in compression.
-    pub fn tire_deflection(&self) -> Observation {
-        Self::observe().h(0, 1.0).q(U, -1.0)
-    }
-    /// F_z = P (h - z_u) + c_p (h' - z_u'), Eq. 26.25 with tire damping.
-    pub fn tire_force(&self) -> Observation {
-        let (p, cp) = (self.tire_stiffness, self.tire_damping);
-        Self::observe().h(0, p).q(U, -p).hd(0, cp).qd(U, -cp)
+
+    /// The tire P, c_p under the wheel: F_z = P (h - z_u) + c_p (h' - z_u'), Eq. 26.25.
+    pub fn tire(&self) -> Contact {
+        Contact {
+            dofs: 2,
+            dof: U,
+            stiffness: self.tire_stiffness,
+            damping: self.tire_damping,
+        }
     }
 
     /// zeta = c delta / (2 sqrt(K gamma m_s)), Eq. 26.14.
@@ -205,8 +201,8 @@ mod tests {
         let system = car.system();
         let space = system.state_space();
         let a = OutputRow::new(&system, &space, &car.body_acceleration());
-        let spring = OutputRow::new(&system, &space, &car.spring_force());
-        let damper = OutputRow::new(&system, &space, &car.damper_force());
+        let spring = OutputRow::new(&system, &space, &car.suspension().spring_force());
+        let damper = OutputRow::new(&system, &space, &car.suspension().damper_force());
         let x = nalgebra::DVector::from_vec(vec![0.01, -0.02, 3.0, -4.0]);
         let lhs = a.value(&x, &[0.05], &[0.7]) * car.sprung_mass;
         let rhs = spring.value(&x, &[0.05], &[0.7]) + damper.value(&x, &[0.05], &[0.7]);
