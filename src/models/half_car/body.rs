@@ -137,6 +137,15 @@ pub trait BeamMotion {
 mod tests {
     use super::*;
 
+    /// The undamped axles of Example 26.7: K_1 = 45 kN/m, K_2 = 38 kN/m.
+    fn example_26_7_axles() -> (AxleSuspension, AxleSuspension) {
+        let axle = |k| AxleSuspension {
+            spring_stiffness: k,
+            damping_coefficient: 0.0,
+        };
+        (axle(45e3), axle(38e3))
+    }
+
     /// Example 26.7 (Eqs. 26.77-26.79): r_y = 1.17 m, I_d = 0.807, m_1 = 648 kg, m_2 = 432 kg,
     /// split frequencies 1.33 and 1.49 Hz. Tolerances: half a unit of the last printed digit.
     #[test]
@@ -146,14 +155,7 @@ mod tests {
         assert!((body.dynamic_index() - 0.807).abs() < 5e-4);
         assert!((body.front_mass_share() - 648.0).abs() < 0.5);
         assert!((body.rear_mass_share() - 432.0).abs() < 0.5);
-        let front = AxleSuspension {
-            spring_stiffness: 45e3,
-            damping_coefficient: 0.0,
-        };
-        let rear = AxleSuspension {
-            spring_stiffness: 38e3,
-            damping_coefficient: 0.0,
-        };
+        let (front, rear) = example_26_7_axles();
         let (w1, w2) = split_quarter_car_frequencies(&body, &front, &rear);
         let hz = |w: f64| w / (2.0 * std::f64::consts::PI);
         assert!((hz(w1) - 1.33).abs() < 5e-3, "{}", hz(w1));
@@ -166,14 +168,7 @@ mod tests {
     #[test]
     fn force_at_pitch_center_does_not_pitch() {
         let body = PitchBody::example_26_7();
-        let front = AxleSuspension {
-            spring_stiffness: 45e3,
-            damping_coefficient: 0.0,
-        };
-        let rear = AxleSuspension {
-            spring_stiffness: 38e3,
-            damping_coefficient: 0.0,
-        };
+        let (front, rear) = example_26_7_axles();
         let d = pitch_center_distance(&body, &front, &rear);
         assert!((d + 0.1538).abs() < 1e-4, "d = {d}"); // (47880 - 60648)/83000
         let (a, b, k1, k2) = (body.front_distance, body.rear_distance, 45e3, 38e3);
