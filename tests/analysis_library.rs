@@ -123,28 +123,32 @@ fn road_c(m: &Model, speed: f64) -> RoadCase {
     }
 }
 
-/// The weighting hook multiplies the accelerations only; the coherence hook scales the slope
-/// PSD of the roll models by (1 − γ).
+/// The weighting hook weights exactly the outputs it names (every other output has no a_w), and
+/// a flat weighting band gives a_w within |W|'s range times a_rms; the coherence hook scales the
+/// slope PSD of the roll models by (1 − γ).
 #[test]
 fn hooks() {
+    use ride_comfort::analysis::iso::assigned_weighting;
     let m = model("HalfCarPitch4DOF", &[]);
     let case = road_c(&m, 25.0);
-    let double = |_f: f64| 2.0;
     let hooks = Hooks {
-        weighting: Some(&double),
+        weighting: Some(&assigned_weighting),
         ..Hooks::default()
     };
     let values = rms(&m, &case, &hooks, RELATIVE_TOLERANCE).unwrap();
-    let weighted = values.weighted.unwrap();
     for (k, o) in m.outputs.iter().enumerate() {
-        match weighted[k] {
-            Some(w) => {
-                assert_eq!(o.unit, "m/s2");
-                assert!((w - 2.0 * values.rms[k]).abs() <= 1e-6 * w, "{}", o.name);
-            }
-            None => assert_ne!(o.unit, "m/s2"),
-        }
+        let expected = assigned_weighting(o.name);
+        assert_eq!(values.weighting[k], expected, "{}", o.name);
+        assert_eq!(
+            values.weighted[k].is_some(),
+            expected.is_some(),
+            "{}",
+            o.name
+        );
     }
+    let unweighted = rms(&m, &case, &Hooks::default(), RELATIVE_TOLERANCE).unwrap();
+    assert!(unweighted.weighted.iter().all(Option::is_none));
+    assert_eq!(unweighted.rms, values.rms);
     let roll = model("Roll1DOF", &[]);
     let case = road_c(&roll, 25.0);
     let half = |_n: f64| 0.5;

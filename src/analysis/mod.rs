@@ -5,6 +5,8 @@
 //! the sweeps of Figs. 26.16 and 26.17. `ride-comfort analyze` (src/bin/ride-comfort.rs) is the
 //! command line; `report` gathers one analysis for the table and the JSON, `plot` draws it.
 
+pub mod describing_function;
+pub mod iso;
 pub mod model;
 pub mod modes;
 pub mod params;

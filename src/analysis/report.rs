@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
+use super::iso::weighting_name;
 use super::model::{Calculated, Model};
 use super::modes::{poles, undamped_modes, Mode, Pole};
 use super::spectral::{rms, Hooks, RoadCase};
@@ -28,7 +29,9 @@ pub struct OutputRms {
     pub name: &'static str,
     pub unit: &'static str,
     pub rms: f64,
-    /// ISO 2631 weighted r.m.s. (accelerations, when a weighting is given).
+    /// The ISO 2631-1 weighting of this output ("Wk", "Wd", "We"), if it is weighted.
+    pub weighting: Option<&'static str>,
+    /// ISO 2631-1 weighted r.m.s. a_w, √∫|W|²|H|²S dω (weighted outputs only).
     pub weighted_rms: Option<f64>,
 }
 
@@ -47,6 +50,9 @@ pub struct RoadReport {
     pub wheelbase: Option<f64>,
     /// Track \[m\] of the slope input (roll models).
     pub track: Option<f64>,
+    /// The left/right coherence of the two tracks in the slope PSD (roll models):
+    /// "independent" (γ = 0), "isotropic" (the CLI's default) or "given" (a library hook).
+    pub coherence: Option<&'static str>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -180,7 +186,8 @@ pub fn analyze(
             name: o.name,
             unit: o.unit,
             rms: values.rms[k],
-            weighted_rms: values.weighted.as_ref().and_then(|w| w[k]),
+            weighting: values.weighting[k].map(weighting_name),
+            weighted_rms: values.weighted[k],
         })
         .collect();
     let two_axles = model.road != super::model::RoadInputs::Height;
@@ -201,6 +208,11 @@ pub fn analyze(
             omega_band: [w1, w2],
             wheelbase: two_axles.then_some(road.wheelbase),
             track: slopes.then_some(road.track),
+            coherence: slopes.then_some(if hooks.coherence.is_some() {
+                "given"
+            } else {
+                "independent"
+            }),
         },
         inputs: model.inputs.clone(),
         coordinates: model.coordinates.clone(),
@@ -272,6 +284,38 @@ impl Report {
         }
     }
 
+    /// a_rms and a_w of the comfort output, then the other weighted outputs (pitch, roll).
+    fn write_comfort(&self, t: &mut String) {
+        let in_g = |v: f64, unit: &str| {
+            if unit == "m/s2" {
+                format!(" = {:.3} g", v / G)
+            } else {
+                String::new()
+            }
+        };
+        if let Some(o) = self.rms_of(self.comfort_output) {
+            let g = in_g(o.rms, o.unit);
+            let _ = writeln!(t, " a_rms ({}) | {:.4} {}{g}", o.name, o.rms, o.unit);
+            if let (Some(w), Some(aw)) = (o.weighting, o.weighted_rms) {
+                let g = in_g(aw, o.unit);
+                let _ = writeln!(
+                    t,
+                    " a_w ({}, ISO 2631-1 {w}) | {aw:.4} {}{g}",
+                    o.name, o.unit
+                );
+            }
+        }
+        for o in self.rms.iter().filter(|o| o.name != self.comfort_output) {
+            if let (Some(w), Some(aw), true) = (o.weighting, o.weighted_rms, o.rms > 0.0) {
+                let _ = writeln!(
+                    t,
+                    " {} r.m.s. | {:.4} {}, a_w ({w}) {aw:.4} {}",
+                    o.name, o.rms, o.unit, o.unit
+                );
+            }
+        }
+    }
+
     pub fn rms_of(&self, name: &str) -> Option<&OutputRms> {
         self.rms.iter().find(|o| o.name == name)
     }
@@ -288,17 +332,7 @@ impl Report {
         }
         self.write_modes(&mut t);
         let _ = writeln!(t, "\n output | r.m.s.");
-        if let Some(o) = self.rms_of(self.comfort_output) {
-            let g = if o.unit == "m/s2" {
-                format!(" = {:.3} g", o.rms / G)
-            } else {
-                String::new()
-            };
-            let _ = writeln!(t, " a_rms ({}) | {:.4} {}{g}", o.name, o.rms, o.unit);
-            if let Some(w) = o.weighted_rms {
-                let _ = writeln!(t, " a_w ({}) | {:.4} {}", o.name, w, o.unit);
-            }
-        }
+        self.write_comfort(&mut t);
         for name in &self.road_holding_outputs {
             if let Some(o) = self.rms_of(name) {
                 let _ = writeln!(t, " {} r.m.s. | {:.4} {}", o.name, o.rms, o.unit);

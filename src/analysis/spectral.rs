@@ -6,16 +6,20 @@
 //! ω₁,₂ = 2π n₁,₂ V (Eq. 26.31), integrated by adaptive Simpson in ln ω with the resonances as
 //! panel ends; each integral meets `relative_tolerance` by Richardson's error estimate.
 //!
-//! Hooks for later: the left/right coherence of the two wheel tracks (roll models: the slope
-//! α = (h_L − h_R)/t has S_α = 2 S_h (1 − γ)/t², γ = Re S_LR/S_h, 0 for independent tracks
-//! until the road model supplies it) and a frequency weighting |W(f)| (ISO 2631-1 Wk/Wd/We,
-//! written in `src/comfort`) applied to the acceleration outputs.
+//! Hooks: the left/right coherence of the two wheel tracks and the ISO 2631-1 frequency
+//! weighting of each output (`iso` has the ones the CLI uses). The roll models are driven by the
+//! transverse slope α = (h_L − h_R)/t of two tracks t apart with equal PSDs S_L = S_R = S_h and
+//! cross-spectrum S_LR = γ S_h (γ real for the isotropic road): S_α = (S_L + S_R − 2 Re S_LR)/t²
+//! = 2 S_h (1 − γ)/t² (the PSD of a difference of two stationary processes; γ = 0 for
+//! independent tracks, γ = 1 for a road without transverse slope). A weighted r.m.s. is
+//! a_w = √∫ |W(ω/2π)|² |H(ω)|² S(ω) dω (ISO 2631-1 §6.1 in the frequency domain).
 
 use std::f64::consts::PI;
 
 use super::model::{Model, RoadInputs};
 use super::modes::poles;
 use super::response::{harmonic, AxleDelay};
+use crate::comfort::Weighting;
 use crate::road::{RoadSpectrum, SpatialBand};
 
 /// The road and the speed.
@@ -36,8 +40,9 @@ pub struct RoadCase {
 pub struct Hooks<'a> {
     /// γ(n) between the left and right tracks at spatial frequency n [cycles/m].
     pub coherence: Option<&'a dyn Fn(f64) -> f64>,
-    /// |W(f)| for accelerations, f in Hz.
-    pub weighting: Option<&'a dyn Fn(f64) -> f64>,
+    /// The ISO 2631-1 weighting of the output called `name`, if it has one
+    /// (`iso::assigned_weighting`).
+    pub weighting: Option<&'a dyn Fn(&str) -> Option<Weighting>>,
 }
 
 impl RoadCase {
@@ -80,10 +85,13 @@ impl RoadCase {
     }
 }
 
-/// |W(f)|² for output k (accelerations only) or 1.
-fn weight(model: &Model, k: usize, omega: f64, hooks: &Hooks) -> Option<f64> {
-    let w = hooks.weighting?;
-    (model.outputs[k].unit == "m/s2").then(|| w(omega / (2.0 * PI)).powi(2))
+/// The weighting of each output (None: unweighted or no weighting hook).
+pub fn weightings(model: &Model, hooks: &Hooks) -> Vec<Option<Weighting>> {
+    model
+        .outputs
+        .iter()
+        .map(|o| hooks.weighting.and_then(|w| w(o.name)))
+        .collect()
 }
 
 /// S_r(ω) of every output [unit²/(rad/s)] (Eq. 26.5).
@@ -102,12 +110,14 @@ pub fn response_psd(
 }
 
 /// r.m.s. values of every output on a road.
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
 pub struct RmsValues {
     /// Unweighted r.m.s. per output (model.outputs order).
     pub rms: Vec<f64>,
-    /// Weighted r.m.s. (accelerations only) when a weighting was given.
-    pub weighted: Option<Vec<Option<f64>>>,
+    /// The ISO 2631-1 weighting of each output (None: not weighted).
+    pub weighting: Vec<Option<Weighting>>,
+    /// Weighted r.m.s. a_w of each weighted output (None for the others).
+    pub weighted: Vec<Option<f64>>,
     /// Estimated absolute error of each mean square (Richardson).
     pub mean_square_error: Vec<f64>,
     pub relative_tolerance: f64,
@@ -131,16 +141,19 @@ pub fn rms(
 ) -> Result<RmsValues, String> {
     road.validate()?;
     let n_out = model.outputs.len();
-    let weighted: Vec<usize> = (0..n_out)
-        .filter(|&k| weight(model, k, 1.0, hooks).is_some())
+    let weighting = weightings(model, hooks);
+    let weighted: Vec<(usize, Weighting)> = weighting
+        .iter()
+        .enumerate()
+        .filter_map(|(k, w)| w.map(|w| (k, w)))
         .collect();
-    // Integrand in u = ln ω: S_r(ω) ω, unweighted then weighted components.
+    // Integrand in u = ln ω: S_r(ω) ω, unweighted then weighted components (|W(f)|² S_r ω).
     let integrand = |u: f64| -> Result<Vec<f64>, String> {
         let omega = u.exp();
         let psd = response_psd(model, road, omega, hooks)?;
         let mut v: Vec<f64> = psd.iter().map(|s| s * omega).collect();
-        for &k in &weighted {
-            v.push(psd[k] * omega * weight(model, k, omega, hooks).unwrap_or(1.0));
+        for &(k, w) in &weighted {
+            v.push(psd[k] * omega * w.magnitude(omega / (2.0 * PI)).powi(2));
         }
         Ok(v)
     };
@@ -164,15 +177,13 @@ pub fn rms(
     breaks.sort_by(f64::total_cmp);
     let result = integrate(&integrand, &breaks, relative_tolerance)?;
     let rms: Vec<f64> = result.values[..n_out].iter().map(|v| v.sqrt()).collect();
-    let weighted_rms = hooks.weighting.map(|_| {
-        let mut out = vec![None; n_out];
-        for (i, &k) in weighted.iter().enumerate() {
-            out[k] = Some(result.values[n_out + i].sqrt());
-        }
-        out
-    });
+    let mut weighted_rms = vec![None; n_out];
+    for (i, &(k, _)) in weighted.iter().enumerate() {
+        weighted_rms[k] = Some(result.values[n_out + i].sqrt());
+    }
     Ok(RmsValues {
         rms,
+        weighting,
         weighted: weighted_rms,
         mean_square_error: result.errors[..n_out].to_vec(),
         relative_tolerance,

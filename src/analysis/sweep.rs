@@ -14,6 +14,8 @@ pub struct SweepPoint {
     pub x: f64,
     /// r.m.s. of the comfort output.
     pub comfort_rms: f64,
+    /// Its ISO 2631-1 weighted r.m.s. a_w (with a weighting hook).
+    pub comfort_weighted_rms: Option<f64>,
     /// r.m.s. of each road-holding output.
     pub road_holding_rms: Vec<f64>,
 }
@@ -30,9 +32,11 @@ fn point(
 ) -> Result<SweepPoint, String> {
     let values = rms(model, road, hooks, tol)?;
     let at = |name: &str| model.output_index(name).map(|k| values.rms[k]);
+    let comfort = model.output_index(model.comfort_output());
     Ok(SweepPoint {
         x,
         comfort_rms: at(model.comfort_output()).unwrap_or(f64::NAN),
+        comfort_weighted_rms: comfort.and_then(|k| values.weighted[k]),
         road_holding_rms: model
             .road_holding_outputs()
             .iter()

@@ -1,6 +1,8 @@
 //! `ride-comfort analyze <modelIdentifier> [--set name=value]... [--road C] [--speed 25]
 //! [--plot DIR] [--json]`: the chapter's frequency-domain analysis of one of our FMUs
-//! (`ride_comfort::analysis`). Exit code 0 on success, 2 on a refused argument or parameter.
+//! (`ride_comfort::analysis`), with the ISO 2631-1 weighting of each output
+//! (`analysis::iso::assigned_weighting`) and the isotropic left/right coherence of the two
+//! tracks for the roll models unless `--unweighted` / `--tracks independent`. Exit code 0 on success, 2 on a refused argument or parameter.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -12,7 +14,7 @@ use ride_comfort::analysis::plot;
 use ride_comfort::analysis::report::{analyze, responses_at, Sweeps};
 use ride_comfort::analysis::sweep::log_space;
 use ride_comfort::analysis::{
-    response, Hooks, Model, RoadCase, Setting, MODEL_IDS, RELATIVE_TOLERANCE,
+    iso, response, Hooks, Model, RoadCase, Setting, MODEL_IDS, RELATIVE_TOLERANCE,
 };
 use ride_comfort::road::{ClassLevel, RoadClass, RoadSpectrum, SpatialBand};
 
@@ -31,6 +33,15 @@ enum Level {
     Lower,
     Mean,
     Upper,
+}
+
+/// How the two wheel tracks of the roll models are correlated.
+#[derive(Clone, Copy, ValueEnum)]
+enum Tracks {
+    /// The isotropic road (Dodds & Robson 1973), as RoadProfile synthesises it.
+    Isotropic,
+    /// Independent tracks (coherence 0).
+    Independent,
 }
 
 #[derive(Subcommand)]
@@ -65,6 +76,12 @@ enum Command {
         /// Track [m] turning the two wheel tracks into a slope (roll models).
         #[arg(long)]
         track: Option<f64>,
+        /// Left/right coherence of the two tracks in the slope PSD of the roll models.
+        #[arg(long, value_enum, default_value = "isotropic")]
+        tracks: Tracks,
+        /// Report no ISO 2631-1 weighted values (a_w).
+        #[arg(long)]
+        unweighted: bool,
         /// Write PNG plots into this directory (runs the sweeps).
         #[arg(long, value_name = "DIR")]
         plot: Option<PathBuf>,
@@ -100,6 +117,8 @@ fn main() -> ExitCode {
         band_high,
         wheelbase,
         track,
+        tracks,
+        unweighted,
         plot: plot_dir,
         sweeps,
         response_at,
@@ -136,7 +155,12 @@ fn main() -> ExitCode {
             track,
         };
         case.validate()?;
-        let hooks = Hooks::default();
+        let coherence = |n: f64| case.isotropic_coherence(n);
+        let hooks = Hooks {
+            coherence: matches!(tracks, Tracks::Isotropic)
+                .then_some(&coherence as &dyn Fn(f64) -> f64),
+            weighting: (!unweighted).then_some(&iso::assigned_weighting as &dyn Fn(&str) -> _),
+        };
         let want_sweeps = sweeps || plot_dir.is_some();
         let grid = Sweeps {
             speeds: (1..=20).map(|i| 2.5 * i as f64).collect(),
@@ -161,6 +185,9 @@ fn main() -> ExitCode {
             want_sweeps.then_some(&grid),
             &mut progress,
         )?;
+        if let (Some(c), Tracks::Isotropic) = (&mut report.road.coherence, tracks) {
+            *c = "isotropic";
+        }
         if !response_at.is_empty() {
             report.frequency_response = Some(responses_at(&model, &case, &response_at)?);
         }
