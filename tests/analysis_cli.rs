@@ -38,6 +38,7 @@ fn table() {
         "V = 25 m/s",
         "damping ratio",
         "a_rms (body.a)",
+        "a_w (body.a, ISO 2631-1 Wk)",
         "tire.force r.m.s.",
         "1.421",
     ] {
@@ -57,7 +58,8 @@ fn table() {
         t.contains("Olley's criteria") && t.contains("olley.pitch_below_1_3_hz | no"),
         "{t}"
     );
-    assert!(t.contains("a_rms (seat.a)"));
+    assert!(t.contains("a_rms (seat.a)") && t.contains("a_w (seat.a, ISO 2631-1 Wk)"));
+    assert!(t.contains("body.pitch_acceleration r.m.s.") && t.contains("a_w (We)"));
     let roll = run(&["analyze", "Roll1DOF"]);
     assert!(stdout(&roll).contains("linearisation"), "{}", stdout(&roll));
 }
@@ -99,6 +101,20 @@ fn json_schema() {
             .find(|r| r["name"] == comfort)
             .expect("comfort output in rms");
         assert!(entry["rms"].as_f64().unwrap() > 0.0);
+        // ISO 2631-1 a_w beside a_rms: Wk for body and seat, Wd for the passenger (issue 10).
+        let weighting = if comfort.starts_with("passenger") {
+            "Wd"
+        } else {
+            "Wk"
+        };
+        assert_eq!(entry["weighting"], weighting, "{id}");
+        let a_w = entry["weighted_rms"].as_f64().unwrap();
+        assert!(a_w > 0.0 && a_w < entry["rms"].as_f64().unwrap(), "{id}");
+        for r in rms {
+            assert_eq!(r["weighting"].is_string(), r["weighted_rms"].is_f64(), "{id}");
+        }
+        let slopes = v["road"]["track"].is_f64();
+        assert_eq!(v["road"]["coherence"].as_str(), slopes.then_some("isotropic"), "{id}");
         for m in v["modes"].as_array().unwrap() {
             assert!(m["frequency_hz"].as_f64().unwrap() > 0.0);
             assert_eq!(
@@ -118,7 +134,8 @@ fn json_schema() {
         assert_eq!(speeds.len(), 20);
         assert!(speeds
             .iter()
-            .all(|p| p["comfort_rms"].as_f64().unwrap() > 0.0));
+            .all(|p| p["comfort_rms"].as_f64().unwrap() > 0.0
+                && p["comfort_weighted_rms"].as_f64().unwrap() > 0.0));
         let damping = &v["damping_sweep"];
         assert!(
             !damping["parameters"].as_array().unwrap().is_empty(),
@@ -133,6 +150,31 @@ fn json_schema() {
             assert_eq!(o["to_profile"].as_array().unwrap().len(), 2);
         }
     }
+}
+
+/// `--unweighted` drops a_w, `--tracks independent` drops the coherence (γ = 0: more slope,
+/// a larger roll response).
+#[test]
+fn weighting_and_coherence_switches() {
+    let plain = json(&["analyze", "HalfCarPitch2DOF", "--json", "--unweighted"]);
+    for r in plain["rms"].as_array().unwrap() {
+        assert!(r["weighted_rms"].is_null() && r["weighting"].is_null());
+    }
+    let comfort = |v: &serde_json::Value| {
+        let name = v["comfort_output"].as_str().unwrap().to_string();
+        let entry = v["rms"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["name"] == name.as_str())
+            .unwrap()
+            .clone();
+        entry["rms"].as_f64().unwrap()
+    };
+    let isotropic = json(&["analyze", "Roll3DOF", "--json"]);
+    let independent = json(&["analyze", "Roll3DOF", "--json", "--tracks", "independent"]);
+    assert_eq!(independent["road"]["coherence"], "independent");
+    assert!(comfort(&independent) > comfort(&isotropic));
 }
 
 /// Every PNG is written, decodes, has the size plotters drew and is not blank.

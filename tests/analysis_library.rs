@@ -123,9 +123,9 @@ fn road_c(m: &Model, speed: f64) -> RoadCase {
     }
 }
 
-/// The weighting hook weights exactly the outputs it names (every other output has no a_w), and
-/// a flat weighting band gives a_w within |W|'s range times a_rms; the coherence hook scales the
-/// slope PSD of the roll models by (1 − γ).
+/// The weighting hook weights exactly the outputs it names (every other output has no a_w) and
+/// leaves the unweighted values as they are; the coherence hook scales the slope PSD of the roll
+/// models by (1 − γ).
 #[test]
 fn hooks() {
     use ride_comfort::analysis::iso::assigned_weighting;
@@ -148,7 +148,10 @@ fn hooks() {
     }
     let unweighted = rms(&m, &case, &Hooks::default(), RELATIVE_TOLERANCE).unwrap();
     assert!(unweighted.weighted.iter().all(Option::is_none));
-    assert_eq!(unweighted.rms, values.rms);
+    // The same unweighted values (the extra weighted components refine the panels differently).
+    for (a, b) in unweighted.rms.iter().zip(&values.rms) {
+        assert!((a / b - 1.0).abs() < RELATIVE_TOLERANCE, "{a} vs {b}");
+    }
     let roll = model("Roll1DOF", &[]);
     let case = road_c(&roll, 25.0);
     let half = |_n: f64| 0.5;
