@@ -28,6 +28,16 @@ pub fn weighting_name(w: Weighting) -> &'static str {
     }
 }
 
+/// The start value of RoadProfile's parameter `name` (its `track_width` and `wheelbase` are the
+/// CLI's defaults for models that have none, as in the time-domain studies).
+pub fn road_profile_start(name: &str) -> Option<f64> {
+    crate::generated::RoadProfile::DESCRIPTION
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .and_then(|v| v.start)
+}
+
 impl RoadCase {
     /// γ(n) of the isotropic road between two tracks `self.track` apart (Dodds & Robson 1973,
     /// `road::coherence::isotropic`), with the local exponent of the spectrum's branch at n,

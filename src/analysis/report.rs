@@ -48,10 +48,11 @@ pub struct RoadReport {
     pub omega_band: [f64; 2],
     /// Wheelbase of the rear-axle delay \[m\] (two-axle models).
     pub wheelbase: Option<f64>,
-    /// Track \[m\] of the slope input (roll models).
+    /// Track \[m\] between the two wheel tracks (two-axle models).
     pub track: Option<f64>,
-    /// The left/right coherence of the two tracks in the slope PSD (roll models):
-    /// "independent" (γ = 0), "isotropic" (the CLI's default) or "given" (a library hook).
+    /// The left/right coherence of the two tracks (two-axle models): "isotropic" (the CLI's
+    /// default) or "given" (a library hook), else "independent" for the roll models' slope and
+    /// "single track" for the half cars' heights.
     pub coherence: Option<&'static str>,
 }
 
@@ -207,11 +208,11 @@ pub fn analyze(
             band: [road.band.low, road.band.high],
             omega_band: [w1, w2],
             wheelbase: two_axles.then_some(road.wheelbase),
-            track: slopes.then_some(road.track),
-            coherence: slopes.then_some(if hooks.coherence.is_some() {
-                "given"
-            } else {
-                "independent"
+            track: two_axles.then_some(road.track),
+            coherence: two_axles.then_some(match (hooks.coherence, slopes) {
+                (Some(_), _) => "given",
+                (None, true) => "independent",
+                (None, false) => "single track",
             }),
         },
         inputs: model.inputs.clone(),

@@ -11,7 +11,8 @@
 //! transverse slope α = (h_L − h_R)/t of two tracks t apart with equal PSDs S_L = S_R = S_h and
 //! cross-spectrum S_LR = γ S_h (γ real for the isotropic road): S_α = (S_L + S_R − 2 Re S_LR)/t²
 //! = 2 S_h (1 − γ)/t² (the PSD of a difference of two stationary processes; γ = 0 for
-//! independent tracks, γ = 1 for a road without transverse slope). A weighted r.m.s. is
+//! independent tracks, γ = 1 for a road without transverse slope). The half cars' axle input is
+//! then the centreline (h_L + h_R)/2, with S = S_h (1 + γ)/2 by the same algebra. A weighted r.m.s. is
 //! a_w = √∫ |W(ω/2π)|² |H(ω)|² S(ω) dω (ISO 2631-1 §6.1 in the frequency domain).
 
 use std::f64::consts::PI;
@@ -70,16 +71,19 @@ impl RoadCase {
         }
     }
 
-    /// One-sided PSD of the model's input profile [unit²/(rad/s)]: the height (Eq. 26.30), or
-    /// the transverse slope 2 S_h (1 − γ)/t² for the roll models.
+    /// One-sided PSD of the model's input profile [unit²/(rad/s)]: the height S_h (Eq. 26.30)
+    /// under a quarter car; the transverse slope 2 S_h (1 − γ)/t² for the roll models (γ = 0
+    /// without a coherence hook); for the half cars with a coherence hook the axle's centreline
+    /// (h_L + h_R)/2, S_h (1 + γ)/2 (RoadProfile's `road.<axle>.h`), and without one a single
+    /// track, S_h (the chapter's examples).
     pub fn input_psd(&self, model: &Model, omega: f64, hooks: &Hooks) -> f64 {
         let height = self.spectrum.temporal_psd_rad(omega, self.speed);
-        match model.road {
-            RoadInputs::AxleSlopes => {
-                let n = omega / (2.0 * PI * self.speed);
-                let gamma = hooks.coherence.map_or(0.0, |f| f(n));
-                2.0 * height * (1.0 - gamma) / (self.track * self.track)
+        let gamma = |f: &dyn Fn(f64) -> f64| f(omega / (2.0 * PI * self.speed));
+        match (model.road, hooks.coherence) {
+            (RoadInputs::AxleSlopes, c) => {
+                2.0 * height * (1.0 - c.map_or(0.0, gamma)) / (self.track * self.track)
             }
+            (RoadInputs::AxleHeights, Some(c)) => height * (1.0 + gamma(c)) / 2.0,
             _ => height,
         }
     }

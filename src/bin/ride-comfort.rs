@@ -40,7 +40,7 @@ enum Level {
 enum Tracks {
     /// The isotropic road (Dodds & Robson 1973), as RoadProfile synthesises it.
     Isotropic,
-    /// Independent tracks (coherence 0).
+    /// Independent tracks (coherence 0) for the roll models, a single track for the half cars.
     Independent,
 }
 
@@ -71,12 +71,15 @@ enum Command {
         #[arg(long, default_value_t = 10.0)]
         band_high: f64,
         /// Wheelbase [m] for the rear-axle delay of the roll models (half cars use theirs).
-        #[arg(long, default_value_t = 2.66)]
-        wheelbase: f64,
-        /// Track [m] turning the two wheel tracks into a slope (roll models).
+        /// Default: RoadProfile's `wheelbase` (2.66 m, Example 26.7).
+        #[arg(long)]
+        wheelbase: Option<f64>,
+        /// Track [m] between the two wheel tracks (roll models: their slope; half cars: their
+        /// coherence). Default: the model's front.track, else RoadProfile's `track_width`.
         #[arg(long)]
         track: Option<f64>,
-        /// Left/right coherence of the two tracks in the slope PSD of the roll models.
+        /// Left/right coherence of the two tracks: in the slope PSD of the roll models and the
+        /// axle centreline (h_L + h_R)/2 of the half cars.
         #[arg(long, value_enum, default_value = "isotropic")]
         tracks: Tracks,
         /// Report no ISO 2631-1 weighted values (a_w).
@@ -143,7 +146,17 @@ fn main() -> ExitCode {
                 (spectrum, Some(road.to_ascii_uppercase()))
             }
         };
-        let track = track.or_else(|| model.value("front.track")).unwrap_or(1.48);
+        let road_default = |name: &str| {
+            iso::road_profile_start(name).ok_or(format!("RoadProfile has no start for {name}"))
+        };
+        let track = match track.or_else(|| model.value("front.track")) {
+            Some(t) => t,
+            None => road_default("track_width")?,
+        };
+        let wheelbase = match wheelbase {
+            Some(l) => l,
+            None => road_default("wheelbase")?,
+        };
         let case = RoadCase {
             spectrum,
             speed,
@@ -185,7 +198,7 @@ fn main() -> ExitCode {
             want_sweeps.then_some(&grid),
             &mut progress,
         )?;
-        if let (Some(c), Tracks::Isotropic) = (&mut report.road.coherence, tracks) {
+        if let (Some(c), Tracks::Isotropic) = (report.road.coherence.as_mut(), tracks) {
             *c = "isotropic";
         }
         if !response_at.is_empty() {

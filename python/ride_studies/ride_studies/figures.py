@@ -9,9 +9,10 @@
 - `load_ratio[<tire force>]`: r.m.s. dynamic tire load over the static load, where the static
   load follows from the vehicle's masses (static_load below), else absent;
 - `max_abs[<suspension deflection>]`: the maximum suspension travel from static equilibrium;
-- `a_w_rms`: ISO 2631-1 frequency-weighted r.m.s. of the comfort output. The FMUs do not output
-  a weighted acceleration yet; when they do (an output named in WEIGHTED), it is filled here
-  from that output, and NaN until then.
+- `a_w_rms`: ISO 2631-1 frequency-weighted r.m.s. of the comfort output, from the first
+  weighted output named in WEIGHTED that the vehicle has (the quarter cars' `comfort.body.a_w`
+  with `comfort.enabled` = true), NaN without one. `ride-comfort analyze` reports the same
+  figure in the frequency domain (`weighted_rms` of the comfort output).
 """
 import math
 
@@ -21,7 +22,7 @@ STANDARD_GRAVITY = 9.80665  # m/s^2
 
 COMFORT_OUTPUTS = ("seat.a", "body.a", "passenger.lateral_acceleration")
 # ISO 2631-1 weighted comfort outputs, searched in this order once the FMUs provide them.
-WEIGHTED = ("seat.a_w", "body.a_w", "passenger.lateral_acceleration_w")
+WEIGHTED = ("seat.a_w", "comfort.body.a_w", "body.a_w", "passenger.lateral_acceleration_w")
 
 
 def _is_rms_output(name):
