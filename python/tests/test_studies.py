@@ -55,6 +55,8 @@ def test_distributed_equals_serial_bit_for_bit(client, model):
     figures = [c for c in done.columns if c.startswith("rms[")]
     assert figures and done[figures].notna().all().all() and (done[figures] >= 0).all().all()
     assert (done["a_rms"] > 0).all()  # (Roll3DOF's passenger.vertical_acceleration is 0: offset 0)
+    # comfort.enabled is false: QuarterCar2DOF's comfort.body.a_w is 0 throughout, no a_w figure.
+    assert done["a_w_rms"].isna().all()
     # The grid really varies: other seeds and other dampers give other figures.
     assert done["a_rms"].nunique() == 4
 

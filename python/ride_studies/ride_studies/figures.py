@@ -11,7 +11,7 @@
 - `max_abs[<suspension deflection>]`: the maximum suspension travel from static equilibrium;
 - `a_w_rms`: ISO 2631-1 frequency-weighted r.m.s. of the comfort output, from the first
   weighted output named in WEIGHTED that the vehicle has (the quarter cars' `comfort.body.a_w`
-  with `comfort.enabled` = true), NaN without one. `ride-comfort analyze` reports the same
+  with `comfort.enabled` = true), NaN without one (or when it is 0 throughout: disabled). `ride-comfort analyze` reports the same
   figure in the frequency domain (`weighted_rms` of the comfort output).
 """
 import math
@@ -56,6 +56,9 @@ def figures(md, vehicle, values):
     row["comfort_output"] = comfort
     row["a_rms"] = row[f"rms[{comfort}]"] if comfort else math.nan
     weighted = next((n for n in WEIGHTED if n in values), None)
+    # A disabled comfort output is 0 throughout (comfort.enabled false): no figure.
+    if weighted and comfort and not np.any(values[weighted]) and np.any(values[comfort]):
+        weighted = None
     row["a_w_rms"] = row[f"rms[{weighted}]"] if weighted else math.nan
     for name, load in static_load(vehicle).items():
         if f"rms[{name}]" in row:
