@@ -111,10 +111,18 @@ fn json_schema() {
         let a_w = entry["weighted_rms"].as_f64().unwrap();
         assert!(a_w > 0.0 && a_w < entry["rms"].as_f64().unwrap(), "{id}");
         for r in rms {
-            assert_eq!(r["weighting"].is_string(), r["weighted_rms"].is_f64(), "{id}");
+            assert_eq!(
+                r["weighting"].is_string(),
+                r["weighted_rms"].is_f64(),
+                "{id}"
+            );
         }
         let slopes = v["road"]["track"].is_f64();
-        assert_eq!(v["road"]["coherence"].as_str(), slopes.then_some("isotropic"), "{id}");
+        assert_eq!(
+            v["road"]["coherence"].as_str(),
+            slopes.then_some("isotropic"),
+            "{id}"
+        );
         for m in v["modes"].as_array().unwrap() {
             assert!(m["frequency_hz"].as_f64().unwrap() > 0.0);
             assert_eq!(

@@ -98,7 +98,10 @@ fn quarter_car_a_w_equals_an_independent_quadrature() {
             .iter()
             .fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
         let ratio = a_w / a_rms;
-        assert!(ratio < 1.0 && ratio > lo && ratio < hi, "{ratio} ({lo}, {hi})");
+        assert!(
+            ratio < 1.0 && ratio > lo && ratio < hi,
+            "{ratio} ({lo}, {hi})"
+        );
     }
 }
 
@@ -126,12 +129,17 @@ fn half_car_a_w_per_output_equals_an_independent_quadrature() {
         assert_eq!(values.weighting[k], w, "{}", o.name);
     }
     let tau = case.wheelbase / case.speed;
-    assert!(tau > 0.05, "the half car's own wheelbase: {}", case.wheelbase);
+    assert!(
+        tau > 0.05,
+        "the half car's own wheelbase: {}",
+        case.wheelbase
+    );
     for (name, w) in expected {
         let k = m.output_index(name).unwrap();
         let integrand = |omega: f64| {
             let h = harmonic(&m, omega).unwrap();
-            let profile = h.outputs[(k, 0)] + h.outputs[(k, 1)] * Complex::from_polar(1.0, -omega * tau);
+            let profile =
+                h.outputs[(k, 0)] + h.outputs[(k, 1)] * Complex::from_polar(1.0, -omega * tau);
             w.magnitude(omega / (2.0 * PI)).powi(2)
                 * profile.norm_sqr()
                 * case.spectrum.temporal_psd_rad(omega, case.speed)

@@ -6,6 +6,8 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use plotters::chart::MeshStyle;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
@@ -59,6 +61,78 @@ fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("plot: {e:?}")
 }
 
+/// A pixel position on the backend.
+type BackendCoord = (i32, i32);
+/// A chart drawn on an area of a bitmap (`'b` the bitmap's lifetime).
+type Chart<'a, 'b, X, Y> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<X, Y>>;
+
+/// A chart's caption (text, font size) and the sizes of its x and y label areas.
+struct Frame<'s> {
+    caption: &'s str,
+    size: u32,
+    margin: u32,
+    label_areas: (u32, u32),
+}
+
+/// The chart on `area` over the ranges `x`, `y`, with the frame of every plot here.
+fn chart<'a, 'b, X: AsRangedCoord, Y: AsRangedCoord>(
+    area: &'a Area<'b>,
+    frame: Frame,
+    x: X,
+    y: Y,
+) -> Result<Chart<'a, 'b, X::CoordDescType, Y::CoordDescType>, String> {
+    ChartBuilder::on(area)
+        .caption(frame.caption, (FONT, frame.size))
+        .margin(frame.margin)
+        .x_label_area_size(frame.label_areas.0)
+        .y_label_area_size(frame.label_areas.1)
+        .build_cartesian_2d(x, y)
+        .map_err(err)
+}
+
+/// The mesh with its axis descriptions and label font; the caller adds formatters and draws.
+fn mesh<'a, 'b, 'c, X, Y>(
+    chart: &'c mut Chart<'a, 'b, X, Y>,
+    x_desc: &str,
+    y_desc: &str,
+) -> MeshStyle<'a, 'c, X, Y, BitMapBackend<'b>>
+where
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+    X::ValueType: std::fmt::Debug,
+    Y::ValueType: std::fmt::Debug,
+{
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(x_desc).y_desc(y_desc).label_style((FONT, 14));
+    mesh
+}
+
+/// The series legend: font `size`, white box with a black border, at `position`.
+fn legend<'a, 'b: 'a, X: Ranged, Y: Ranged>(
+    chart: &mut Chart<'a, 'b, X, Y>,
+    size: u32,
+    position: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .label_font((FONT, size))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(position)
+        .draw()
+        .map_err(err)
+}
+
+/// A short line of `color` for the legend.
+fn swatch(color: RGBAColor) -> impl Fn(BackendCoord) -> PathElement<BackendCoord> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color)
+}
+
+/// A filled dot of `color` for the legend.
+fn dot(color: RGBColor) -> impl Fn(BackendCoord) -> Circle<BackendCoord, i32> {
+    move |(x, y)| Circle::new((x + 10, y), 5, color.filled())
+}
+
 /// Frequencies [Hz] evenly spaced in log.
 fn hz_grid(low: f64, high: f64, count: usize) -> Vec<f64> {
     super::sweep::log_space(low, high, count)
@@ -97,18 +171,14 @@ fn log_panel(
 ) -> Result<(), String> {
     let x = log_range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
     let y = log_range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, (FONT, 20))
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x.log_scale(), y.log_scale())
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("frequency f [Hz]")
-        .y_desc(y_label)
-        .label_style((FONT, 14))
+    let frame = Frame {
+        caption,
+        size: 20,
+        margin: 10,
+        label_areas: (40, 70),
+    };
+    let mut chart = chart(area, frame, x.log_scale(), y.log_scale())?;
+    mesh(&mut chart, "frequency f [Hz]", y_label)
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
         .map_err(err)?;
@@ -121,15 +191,9 @@ fn log_panel(
             ))
             .map_err(err)?
             .label(name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            .legend(swatch(color));
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)
+    legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)
 }
 
 fn new_area(path: &Path) -> Result<Area<'_>, String> {
@@ -217,11 +281,15 @@ pub fn response_psd_plot(
         .output_index(model.comfort_output())
         .ok_or("no comfort output")?;
     let (w1, w2) = road.omega_band();
-    let mut points = Vec::new();
+    let weighting = super::spectral::weightings(model, hooks)[k];
+    let (mut points, mut weighted) = (Vec::new(), Vec::new());
     for f in hz_grid(w1 / (2.0 * PI), w2 / (2.0 * PI), 800) {
         // S(f) [unit²/Hz] = 2π S(ω) [unit²/(rad/s)]
-        let s = response_psd(model, road, 2.0 * PI * f, hooks)?;
-        points.push((f, 2.0 * PI * s[k]));
+        let s = 2.0 * PI * response_psd(model, road, 2.0 * PI * f, hooks)?[k];
+        points.push((f, s));
+        if let Some(w) = weighting {
+            weighted.push((f, w.magnitude(f).powi(2) * s));
+        }
     }
     let unit = &model.outputs[k].unit;
     let caption = format!(
@@ -230,12 +298,12 @@ pub fn response_psd_plot(
         model.comfort_output(),
         road.speed
     );
-    log_panel(
-        &area,
-        &caption,
-        &format!("S [({unit})^2/Hz]"),
-        &[(model.comfort_output().to_string(), points)],
-    )?;
+    let mut series = vec![(model.comfort_output().to_string(), points)];
+    if let Some(w) = weighting {
+        let name = super::iso::weighting_name(w);
+        series.push((format!("|{name}|^2 S (ISO 2631-1)"), weighted));
+    }
+    log_panel(&area, &caption, &format!("S [({unit})^2/Hz]"), &series)?;
     area.present().map_err(err)
 }
 
@@ -254,33 +322,31 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
         beam_modes(report, geometry, &beam_area)?;
     }
     let n = report.coordinates.len();
-    let mut chart = ChartBuilder::on(&area)
-        .caption(
-            format!("{}: undamped mode shapes", report.model),
-            (FONT, 22),
-        )
-        .margin(15)
-        .x_label_area_size(60)
-        .y_label_area_size(60)
-        .build_cartesian_2d(-0.5..(n as f64 - 0.5), -1.1..1.1)
-        .map_err(err)?;
+    let caption = format!("{}: undamped mode shapes", report.model);
+    let frame = Frame {
+        caption: &caption,
+        size: 22,
+        margin: 15,
+        label_areas: (60, 60),
+    };
+    let mut chart = chart(&area, frame, -0.5..(n as f64 - 0.5), -1.1..1.1)?;
     let names = report.coordinates.clone();
-    chart
-        .configure_mesh()
-        .x_labels(n)
-        .x_label_formatter(&|x| {
-            let i = x.round();
-            if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
-                names[i as usize].clone()
-            } else {
-                String::new()
-            }
-        })
-        .x_desc("coordinate")
-        .y_desc("mode shape component [1] (largest = 1)")
-        .label_style((FONT, 14))
-        .draw()
-        .map_err(err)?;
+    mesh(
+        &mut chart,
+        "coordinate",
+        "mode shape component [1] (largest = 1)",
+    )
+    .x_labels(n)
+    .x_label_formatter(&|x| {
+        let i = x.round();
+        if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
+            names[i as usize].clone()
+        } else {
+            String::new()
+        }
+    })
+    .draw()
+    .map_err(err)?;
     for (m, mode) in report.modes.iter().enumerate() {
         let color = Palette99::pick(m).to_rgba();
         let points: Vec<(f64, f64)> = mode
@@ -293,7 +359,7 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
             .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))
             .map_err(err)?
             .label(format!("mode {}: {:.3} Hz", m + 1, mode.frequency_hz))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            .legend(swatch(color));
         chart
             .draw_series(
                 points
@@ -302,13 +368,7 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
             )
             .map_err(err)?;
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
     root.present().map_err(err)
 }
 
@@ -347,20 +407,20 @@ fn beam_modes(
     let (x0, x1) = nodes.fold((-b - 1.0, a + 1.0), |(lo, hi), x| {
         (lo.min(x - 0.5), hi.max(x + 0.5))
     });
-    let mut chart = ChartBuilder::on(area)
-        .caption("body line Z_s - x theta (x forward of the CG)", (FONT, 18))
-        .margin(15)
-        .x_label_area_size(60)
-        .y_label_area_size(50)
-        .build_cartesian_2d(x0..x1, -1.1..1.1)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("x [m] (front axle at +a, rear at -b)")
-        .y_desc("displacement [1] (largest on the body = 1)")
-        .label_style((FONT, 14))
-        .draw()
-        .map_err(err)?;
+    let frame = Frame {
+        caption: "body line Z_s - x theta (x forward of the CG)",
+        size: 18,
+        margin: 15,
+        label_areas: (60, 50),
+    };
+    let mut chart = chart(area, frame, x0..x1, -1.1..1.1)?;
+    mesh(
+        &mut chart,
+        "x [m] (front axle at +a, rear at -b)",
+        "displacement [1] (largest on the body = 1)",
+    )
+    .draw()
+    .map_err(err)?;
     for x in [a, -b] {
         chart
             .draw_series(LineSeries::new([(x, -1.1), (x, 1.1)], BLACK.mix(0.4)))
@@ -383,69 +443,63 @@ fn beam_modes(
             ))
             .map_err(err)?
             .label(format!("mode {}{node}", m + 1))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            .legend(swatch(color));
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 13))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)
+    legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)
 }
 
-/// a_rms versus speed (Fig. 26.16b), with the √V law through the middle point.
+/// a_rms versus speed (Fig. 26.16b), with the √V law through the middle point, and the ISO
+/// 2631-1 weighted a_w when the sweep has it.
 pub fn rms_vs_speed(report: &Report, path: &Path) -> Result<(), String> {
     let points = report.speed_sweep.as_ref().ok_or("no speed sweep")?;
     let area = new_area(path)?;
     let unit = report.rms_of(report.comfort_output).map_or("", |o| o.unit);
     let data: Vec<(f64, f64)> = points.iter().map(|p| (p.x, p.comfort_rms)).collect();
+    let weighted: Vec<(f64, f64)> = points
+        .iter()
+        .filter_map(|p| p.comfort_weighted_rms.map(|w| (p.x, w)))
+        .collect();
     let mid = data[data.len() / 2];
     let law: Vec<(f64, f64)> = data
         .iter()
         .map(|(v, _)| (*v, mid.1 * (v / mid.0).sqrt()))
         .collect();
-    let mut chart = ChartBuilder::on(&area)
-        .caption(
-            format!(
-                "{}: r.m.s. of {} versus speed",
-                report.model, report.comfort_output
-            ),
-            (FONT, 22),
-        )
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(
-            lin_range(data.iter().map(|p| p.0), true),
-            lin_range(data.iter().chain(&law).map(|p| p.1), true),
-        )
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("speed V [m/s]")
-        .y_desc(format!("r.m.s. [{unit}]"))
-        .label_style((FONT, 14))
+    let caption = format!(
+        "{}: r.m.s. of {} versus speed",
+        report.model, report.comfort_output
+    );
+    let frame = Frame {
+        caption: &caption,
+        size: 22,
+        margin: 15,
+        label_areas: (50, 70),
+    };
+    let y = lin_range(data.iter().chain(&law).chain(&weighted).map(|p| p.1), true);
+    let mut chart = chart(&area, frame, lin_range(data.iter().map(|p| p.0), true), y)?;
+    mesh(&mut chart, "speed V [m/s]", &format!("r.m.s. [{unit}]"))
         .draw()
         .map_err(err)?;
     chart
         .draw_series(LineSeries::new(data, BLUE.stroke_width(2)))
         .map_err(err)?
         .label("spectral r.m.s. (Eq. 26.32)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        .legend(swatch(BLUE.to_rgba()));
     chart
         .draw_series(DashedLineSeries::new(law, 6, 4, RED.stroke_width(1)))
         .map_err(err)?
         .label("proportional to sqrt(V)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(err)?;
+        .legend(swatch(RED.to_rgba()));
+    let weighting = report
+        .rms_of(report.comfort_output)
+        .and_then(|o| o.weighting);
+    if let (false, Some(w)) = (weighted.is_empty(), weighting) {
+        chart
+            .draw_series(LineSeries::new(weighted, GREEN.stroke_width(2)))
+            .map_err(err)?
+            .label(format!("ISO 2631-1 {w} weighted a_w"))
+            .legend(swatch(GREEN.to_rgba()));
+    }
+    legend(&mut chart, 14, SeriesLabelPosition::UpperLeft)?;
     area.present().map_err(err)
 }
 
@@ -468,41 +522,32 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
         .unwrap_or("road holding");
     let unit_x = report.rms_of(holding).map_or("", |o| o.unit);
     let unit_y = report.rms_of(report.comfort_output).map_or("", |o| o.unit);
-    let mut chart = ChartBuilder::on(&area)
-        .caption(
-            format!(
-                "{}: comfort / road-holding trade-off, damping scaled x{:.2}..x{:.2}",
-                report.model,
-                sweep.points.first().map_or(0.0, |p| p.x),
-                sweep.points.last().map_or(0.0, |p| p.x)
-            ),
-            (FONT, 20),
-        )
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(
-            lin_range(data.iter().map(|p| p.0), false),
-            lin_range(data.iter().map(|p| p.1), false),
-        )
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!(
-            "{holding} r.m.s. / sqrt(cV) [{unit_x}], c in m^2/(cycles/m), V in m/s"
-        ))
-        .y_desc(format!(
-            "{} r.m.s. / sqrt(cV) [{unit_y}]",
-            report.comfort_output
-        ))
-        .label_style((FONT, 14))
-        .draw()
-        .map_err(err)?;
+    let caption = format!(
+        "{}: comfort / road-holding trade-off, damping scaled x{:.2}..x{:.2}",
+        report.model,
+        sweep.points.first().map_or(0.0, |p| p.x),
+        sweep.points.last().map_or(0.0, |p| p.x)
+    );
+    let frame = Frame {
+        caption: &caption,
+        size: 20,
+        margin: 15,
+        label_areas: (50, 80),
+    };
+    let mut chart = chart(
+        &area,
+        frame,
+        lin_range(data.iter().map(|p| p.0), false),
+        lin_range(data.iter().map(|p| p.1), false),
+    )?;
+    let x_desc = format!("{holding} r.m.s. / sqrt(cV) [{unit_x}], c in m^2/(cycles/m), V in m/s");
+    let y_desc = format!("{} r.m.s. / sqrt(cV) [{unit_y}]", report.comfort_output);
+    mesh(&mut chart, &x_desc, &y_desc).draw().map_err(err)?;
     chart
         .draw_series(LineSeries::new(data.clone(), BLUE.stroke_width(2)))
         .map_err(err)?
         .label("damping varied (Eqs. 26.32, 26.33)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        .legend(swatch(BLUE.to_rgba()));
     chart
         .draw_series(data.iter().map(|p| Circle::new(*p, 3, BLUE.filled())))
         .map_err(err)?;
@@ -531,7 +576,7 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
                 .draw_series(std::iter::once(Circle::new(xy(p), 7, color.filled())))
                 .map_err(err)?
                 .label(format!("{what} (c x{:.2})", p.x))
-                .legend(move |(x, y)| Circle::new((x + 10, y), 5, color.filled()));
+                .legend(dot(color));
         }
     }
     if let Some(opt) = &sweep.optimum {
@@ -539,15 +584,9 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
             .draw_series(std::iter::once(Circle::new(xy(opt), 8, RED.filled())))
             .map_err(err)?
             .label(format!("optimum damping (x{:.3}, Eq. 26.29)", opt.x))
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
+            .legend(dot(RED));
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
     area.present().map_err(err)
 }
 
