@@ -73,7 +73,7 @@ fn json(args: &[&str]) -> serde_json::Value {
 /// The documented schema (README, "Ride analysis"): keys and types, for every model.
 #[test]
 fn json_schema() {
-    for id in ride_comfort::analysis::MODEL_IDS {
+    for id in ride_comfort::analysis::model_ids() {
         let v = json(&["analyze", id, "--json", "--sweeps", "--response-at", "2.5"]);
         assert_eq!(v["schema"], "ride-comfort-analysis/1");
         assert_eq!(v["model"], id);

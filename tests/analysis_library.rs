@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use ride_comfort::analysis::modes::poles;
 use ride_comfort::analysis::response::{harmonic, wheelbase};
 use ride_comfort::analysis::sweep::{optimum_scale, with_damping_scale};
-use ride_comfort::analysis::{rms, Hooks, Model, RoadCase, Setting, MODEL_IDS, RELATIVE_TOLERANCE};
+use ride_comfort::analysis::{model_ids, rms, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE};
 use ride_comfort::linear::OutputRow;
 use ride_comfort::road::{ClassLevel, RoadClass, SpatialBand};
 
@@ -22,6 +22,18 @@ fn model(id: &str, settings: &[(&str, f64)]) -> Model {
     Model::new(id, &settings).unwrap()
 }
 
+/// Every packaged vehicle can be analysed (the list comes from the generated descriptions).
+#[test]
+fn every_vehicle_is_analysed() {
+    let vehicles: Vec<&str> = ride_comfort::generated::ALL
+        .iter()
+        .map(|d| d.model_identifier)
+        .filter(|id| *id != "RoadProfile")
+        .collect();
+    assert_eq!(model_ids(), vehicles);
+    assert_eq!(vehicles.len(), 9);
+}
+
 /// Roll3DOF with positive unsprung inertias (its linear, exactly stepped form).
 fn roll3_with_inertia(j: f64) -> Model {
     model(
@@ -34,7 +46,7 @@ fn roll3_with_inertia(j: f64) -> Model {
 }
 
 fn every_model() -> Vec<Model> {
-    let mut all: Vec<Model> = MODEL_IDS
+    let mut all: Vec<Model> = model_ids()
         .iter()
         .filter(|id| **id != "Roll3DOF")
         .map(|id| model(id, &[]))

@@ -13,15 +13,27 @@ use std::time::Duration;
 use common::*;
 use fmi::fmi2::instance::{CoSimulation, Common};
 
-const LINEAR: [&str; 7] = [
-    "QuarterCar1DOF",
-    "QuarterCar2DOF",
-    "QuarterCar3DOF",
-    "QuarterCarAbsorber",
-    "QuarterCarTire",
-    "HalfCarPitch2DOF",
-    "HalfCarPitch4DOF",
-];
+/// The vehicles driven by road heights (`road.h` or `road.front.h` inputs), which the exact
+/// step advances: every packaged vehicle but the roll models (slope inputs, integrated).
+fn linear() -> Vec<&'static str> {
+    use ride_comfort::fmi2::description::Causality;
+    let height = |name: &str| name == "road.h" || name == "road.front.h";
+    let models: Vec<&'static str> = all_models()
+        .into_iter()
+        .filter(|id| {
+            let d = ride_comfort::generated::ALL
+                .iter()
+                .find(|d| d.model_identifier == *id)
+                .expect("described");
+            d.variables
+                .iter()
+                .any(|v| v.causality == Causality::Input && height(v.name))
+        })
+        .collect();
+    // The five quarter cars and two half cars at least.
+    assert!(models.len() >= 7, "{models:?}");
+    models
+}
 
 /// A generous bound for work that takes milliseconds: only a hang exceeds it.
 const WATCHDOG: Duration = Duration::from_secs(60);
@@ -93,7 +105,7 @@ fn outputs(fmu: &mut fmi::fmi2::instance::InstanceCS, vrs: &[u32]) -> Vec<f64> {
 /// transaction) and the master goes on from there with a normal step.
 #[test]
 fn huge_communication_steps_return() {
-    for model in LINEAR {
+    for model in linear() {
         within(&format!("{model} huge steps"), move || {
             let import = import(model);
             let vrs = variables(model).outputs;
@@ -134,7 +146,7 @@ fn huge_communication_steps_return() {
 /// step leaves every output finite.
 #[test]
 fn extreme_parameters_never_hang() {
-    for model in LINEAR {
+    for model in linear() {
         within(&format!("{model} extreme parameters"), move || {
             let import = import(model);
             let vars = variables(model);

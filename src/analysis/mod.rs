@@ -17,7 +17,7 @@ pub mod response;
 pub mod spectral;
 pub mod sweep;
 
-pub use model::{Model, RoadInputs, MODEL_IDS};
+pub use model::{model_ids, Model, RoadInputs};
 pub use params::Setting;
 pub use response::{harmonic, AxleDelay, Complex, Harmonic};
 pub use spectral::{response_psd, rms, Hooks, RmsValues, RoadCase, RELATIVE_TOLERANCE};

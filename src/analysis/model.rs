@@ -108,18 +108,15 @@ fn registry(id: &str) -> Option<Entry> {
     })
 }
 
-/// The modelIdentifiers that can be analysed.
-pub const MODEL_IDS: [&str; 9] = [
-    "QuarterCar1DOF",
-    "QuarterCar2DOF",
-    "QuarterCar3DOF",
-    "QuarterCarAbsorber",
-    "QuarterCarTire",
-    "HalfCarPitch2DOF",
-    "HalfCarPitch4DOF",
-    "Roll1DOF",
-    "Roll3DOF",
-];
+/// The modelIdentifiers that can be analysed: every described model (`generated::ALL`) with a
+/// linear model in the registry (all the vehicles; not RoadProfile).
+pub fn model_ids() -> Vec<&'static str> {
+    crate::generated::ALL
+        .iter()
+        .map(|d| d.model_identifier)
+        .filter(|id| registry(id).is_some())
+        .collect()
+}
 
 /// Roll1DOF about phi = 0: J phi'' + (G1 + G2) phi' + (chi1 + chi2 - m_s g h_G) phi =
 /// G1 a1' + G2 a2' + chi1 a1 + chi2 a2 (Eq. 26.119 with sin(phi) ~ phi; Eq. 26.124), with the
@@ -194,7 +191,7 @@ impl Model {
         let entry = registry(id).ok_or_else(|| {
             format!(
                 "unknown model '{id}'; known models: {}",
-                MODEL_IDS.join(", ")
+                model_ids().join(", ")
             )
         })?;
         let description = (entry.description)();

@@ -14,7 +14,7 @@ use ride_comfort::analysis::plot;
 use ride_comfort::analysis::report::{analyze, responses_at, Sweeps};
 use ride_comfort::analysis::sweep::log_space;
 use ride_comfort::analysis::{
-    iso, response, Hooks, Model, RoadCase, Setting, MODEL_IDS, RELATIVE_TOLERANCE,
+    iso, model_ids, response, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE,
 };
 use ride_comfort::road::{ClassLevel, RoadClass, RoadSpectrum, SpatialBand};
 
@@ -223,7 +223,7 @@ fn main() -> ExitCode {
         Err(message) => {
             eprintln!("ride-comfort analyze: error: {message}");
             if message.starts_with("unknown model") {
-                eprintln!("models: {}", MODEL_IDS.join(", "));
+                eprintln!("models: {}", model_ids().join(", "));
             }
             ExitCode::from(2)
         }
