@@ -148,6 +148,23 @@ impl NonlinearQuarterCar {
     }
 
     /// The first-harmonic solution for the road amplitude h_0 \[m\] at `frequency_hz`.
+    ///
+    /// ```
+    /// use ride_comfort::analysis::describing_function::{NonlinearQuarterCar, Wheel};
+    /// // Example 26.13.
+    /// let car = NonlinearQuarterCar {
+    ///     sprung_mass: 240.0,
+    ///     spring_stiffness: 20_800.0,
+    ///     damping_coefficient: 1800.0,
+    ///     asymmetry: 0.65,
+    ///     friction_force: 60.0,
+    ///     wheel: Some(Wheel { unsprung_mass: 25.0, tire_stiffness: 125_000.0 }),
+    /// };
+    /// assert!(car.first_harmonic(0.01, 0.5)?.locked); // 10 mm at 0.5 Hz: friction locks
+    /// let fh = car.first_harmonic(0.1, 1.5)?;
+    /// assert!(!fh.locked && fh.extension_offset < 0.0); // the car sits lower
+    /// # Ok::<(), String>(())
+    /// ```
     pub fn first_harmonic(
         &self,
         road_amplitude: f64,

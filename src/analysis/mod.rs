@@ -2,8 +2,11 @@
 //! same model code as the FMUs: natural frequencies, damping ratios and mode shapes, frequency
 //! responses of every output to each road input (with the wheelbase delay of Eq. 26.95), response
 //! PSDs on an ISO 8608 road at speed V (Eq. 26.5), r.m.s. values (Eqs. 26.6, 26.32, 26.33), and
-//! the sweeps of Figs. 26.16 and 26.17. `ride-comfort analyze` (src/bin/ride-comfort.rs) is the
-//! command line; `report` gathers one analysis for the table and the JSON, `plot` draws it.
+//! the sweeps of Figs. 26.16 and 26.17; the ISO 2631-1 weighted a_w of each weighted output and
+//! the left/right coherence of the two tracks (`iso`); and the first-harmonic solution of the
+//! nonlinear quarter car of section 26.7.1 (`describing_function`). `ride-comfort analyze`
+//! (src/bin/ride-comfort.rs) is the command line; `report` gathers one analysis for the table
+//! and the JSON, `plot` draws it.
 
 pub mod describing_function;
 pub mod iso;
