@@ -118,7 +118,7 @@ impl NonlinearQuarterCar {
         positive("spring_stiffness", self.spring_stiffness)?;
         non_negative("damping_coefficient", self.damping_coefficient)?;
         non_negative("friction_force", self.friction_force)?;
-        if !(self.asymmetry.abs() < 1.0) {
+        if self.asymmetry.is_nan() || self.asymmetry.abs() >= 1.0 {
             return Err(format!(
                 "asymmetry mu = {} must be in (-1, 1) (Eq. 26.131: both damping coefficients \
                  positive)",

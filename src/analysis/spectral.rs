@@ -36,6 +36,9 @@ pub struct RoadCase {
     pub track: f64,
 }
 
+/// The weighting of an output by its name (`iso::assigned_weighting`).
+pub type WeightingOf = dyn Fn(&str) -> Option<Weighting>;
+
 /// Optional refinements of the spectra (the hooks above); the default has none.
 #[derive(Clone, Copy, Default)]
 pub struct Hooks<'a> {
@@ -43,7 +46,7 @@ pub struct Hooks<'a> {
     pub coherence: Option<&'a dyn Fn(f64) -> f64>,
     /// The ISO 2631-1 weighting of the output called `name`, if it has one
     /// (`iso::assigned_weighting`).
-    pub weighting: Option<&'a dyn Fn(&str) -> Option<Weighting>>,
+    pub weighting: Option<&'a WeightingOf>,
 }
 
 impl RoadCase {

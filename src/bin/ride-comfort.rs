@@ -14,7 +14,8 @@ use ride_comfort::analysis::plot;
 use ride_comfort::analysis::report::{analyze, responses_at, Sweeps};
 use ride_comfort::analysis::sweep::log_space;
 use ride_comfort::analysis::{
-    iso, model_ids, response, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE,
+    iso, model_ids, response, spectral::WeightingOf, Hooks, Model, RoadCase, Setting,
+    RELATIVE_TOLERANCE,
 };
 use ride_comfort::road::{ClassLevel, RoadClass, RoadSpectrum, SpatialBand};
 
@@ -172,7 +173,7 @@ fn main() -> ExitCode {
         let hooks = Hooks {
             coherence: matches!(tracks, Tracks::Isotropic)
                 .then_some(&coherence as &dyn Fn(f64) -> f64),
-            weighting: (!unweighted).then_some(&iso::assigned_weighting as &dyn Fn(&str) -> _),
+            weighting: (!unweighted).then_some(&iso::assigned_weighting as &WeightingOf),
         };
         let want_sweeps = sweeps || plot_dir.is_some();
         let grid = Sweeps {
