@@ -160,8 +160,8 @@ fn json_schema() {
     }
 }
 
-/// `--unweighted` drops a_w, `--tracks independent` drops the coherence (γ = 0: more slope,
-/// a larger roll response).
+/// `--unweighted` drops a_w, `--tracks independent` drops the coherence (roll: γ = 0, more
+/// slope, a larger response; half cars: one track instead of the two tracks' centreline).
 #[test]
 fn weighting_and_coherence_switches() {
     let plain = json(&["analyze", "HalfCarPitch2DOF", "--json", "--unweighted"]);
@@ -183,6 +183,18 @@ fn weighting_and_coherence_switches() {
     let independent = json(&["analyze", "Roll3DOF", "--json", "--tracks", "independent"]);
     assert_eq!(independent["road"]["coherence"], "independent");
     assert!(comfort(&independent) > comfort(&isotropic));
+    // A half car on one track sees S, on the centreline of two S(1 + gamma)/2 <= S.
+    let single = json(&[
+        "analyze",
+        "HalfCarPitch4DOF",
+        "--json",
+        "--tracks",
+        "independent",
+    ]);
+    let centreline = json(&["analyze", "HalfCarPitch4DOF", "--json"]);
+    assert_eq!(single["road"]["coherence"], "single track");
+    assert_eq!(centreline["road"]["coherence"], "isotropic");
+    assert!(comfort(&single) > comfort(&centreline));
 }
 
 /// Every PNG is written, decodes, has the size plotters drew and is not blank.
