@@ -75,8 +75,9 @@ def frequency_domain(model, track, wheelbase):
     done = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, check=True)
     report = json.loads(done.stdout)
     assert report["integration"]["converged"] and report["road"]["band"] == [0.01, 10.0]
-    if report["road"]["track"] is not None:
+    if report["road"]["track"] is not None:  # two axles: the study's road geometry
         assert report["road"]["coherence"] == "isotropic"
+        assert report["road"]["wheelbase"] == wheelbase, report["road"]["wheelbase"]
     return {r["name"]: (r["rms"], r["weighted_rms"]) for r in report["rms"]}
 
 
