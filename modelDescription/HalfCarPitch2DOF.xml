@@ -67,6 +67,9 @@
     <ScalarVariable name="interconnection.hinge_position" valueReference="24" causality="parameter" variability="fixed" description="c: the beam hinge moves by Z_s + c theta (Eq. 26.114), i.e. it lies c behind the centre of mass">
       <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static tire load (m_s + m_u) g">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
     <ScalarVariable name="body.z" valueReference="30" causality="output" variability="continuous" initial="exact" description="Z_s: heave of the centre of mass from static equilibrium (Eq. 26.66); state, start value = initial condition">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
@@ -199,6 +202,87 @@
     <ScalarVariable name="interconnection.stiffness" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="chi = chi_1 chi_2 (l_1 + l_2)^2/(l_1^2 chi_1 + l_2^2 chi_2): interconnection stiffness added in Eq. 26.118 (0 without it)">
       <Real unit="N/m"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.enabled" valueReference="310" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*, tire.front.*, tire.rear.* statistics; issue 10) exactly over each step, with the ISO 2631-1 filters appended to the state. Off: the bare step, those outputs 0">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_w" valueReference="311" causality="output" variability="continuous" initial="calculated" description="a_w: body.a (heave) weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_w_rms" valueReference="312" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.body.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.mtvv" valueReference="313" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.body.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.vdv" valueReference="314" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.body.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.crest_factor" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.body.a_w| over comfort.body.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_rms" valueReference="316" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the unweighted body.a since the start; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_wf" valueReference="317" causality="output" variability="continuous" initial="calculated" description="a_wf: body.a (heave) weighted with ISO 2631-1 W_f (motion sickness, Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.msdv" valueReference="318" causality="output" variability="continuous" initial="calculated" description="MSDV = (integral of a_wf^2 dt)^(1/2) since the start, the motion sickness dose value (ISO 2631-1 9, Annex D); 0 while comfort.enabled is false">
+      <Real unit="m/s1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.a_w" valueReference="320" causality="output" variability="continuous" initial="calculated" description="a_w: seat.a (at seat.position) weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.a_w_rms" valueReference="321" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.seat.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.mtvv" valueReference="322" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.seat.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.vdv" valueReference="323" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.seat.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.crest_factor" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.seat.a_w| over comfort.seat.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.a_w" valueReference="330" causality="output" variability="continuous" initial="calculated" description="a_w: body.pitch_acceleration weighted with ISO 2631-1 W_e (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.a_w_rms" valueReference="331" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.pitch.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.mtvv" valueReference="332" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.pitch.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.vdv" valueReference="333" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.pitch.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="rad/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.crest_factor" valueReference="334" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.pitch.a_w| over comfort.pitch.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.force_rms" valueReference="340" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the dynamic tire load tire.front.force since the start (Eqs. 26.25-26.33); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.force_rms_ratio" valueReference="341" causality="output" variability="continuous" initial="calculated" description="tire.front.force_rms over the static tire load m_s b/l gravity (sprung mass share of the front axle, Eq. 26.78) (the road-holding figure of Eqs. 26.30-26.33); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.load_min" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Smallest total tire load since the start: the static load m_s b/l gravity (sprung mass share of the front axle, Eq. 26.78) plus the smallest tire.front.force (positive in compression); negative: the linear tire would pull (lift-off); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.lift_off_margin" valueReference="343" causality="output" variability="continuous" initial="calculated" description="tire.front.load_min over the static load m_s b/l gravity (sprung mass share of the front axle, Eq. 26.78): 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.force_rms" valueReference="344" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the dynamic tire load tire.rear.force since the start (Eqs. 26.25-26.33); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.force_rms_ratio" valueReference="345" causality="output" variability="continuous" initial="calculated" description="tire.rear.force_rms over the static tire load m_s a/l gravity (rear share, Eq. 26.78) (the road-holding figure of Eqs. 26.30-26.33); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.load_min" valueReference="346" causality="output" variability="continuous" initial="calculated" description="Smallest total tire load since the start: the static load m_s a/l gravity (rear share, Eq. 26.78) plus the smallest tire.rear.force (positive in compression); negative: the linear tire would pull (lift-off); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.lift_off_margin" valueReference="347" causality="output" variability="continuous" initial="calculated" description="tire.rear.load_min over the static load m_s a/l gravity (rear share, Eq. 26.78): 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -225,6 +309,32 @@
       <Unknown name="interconnection.rear.force" dependencies="road.front.h road.rear.h"/>
       <Unknown name="tire.front.force" dependencies="road.front.h road.front.h_dot road.rear.h"/>
       <Unknown name="tire.rear.force" dependencies="road.front.h road.rear.h road.rear.h_dot"/>
+      <Unknown name="comfort.body.a_w" dependencies=""/>
+      <Unknown name="comfort.body.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.body.mtvv" dependencies=""/>
+      <Unknown name="comfort.body.vdv" dependencies=""/>
+      <Unknown name="comfort.body.crest_factor" dependencies=""/>
+      <Unknown name="comfort.body.a_rms" dependencies=""/>
+      <Unknown name="comfort.body.a_wf" dependencies=""/>
+      <Unknown name="comfort.body.msdv" dependencies=""/>
+      <Unknown name="comfort.seat.a_w" dependencies=""/>
+      <Unknown name="comfort.seat.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.seat.mtvv" dependencies=""/>
+      <Unknown name="comfort.seat.vdv" dependencies=""/>
+      <Unknown name="comfort.seat.crest_factor" dependencies=""/>
+      <Unknown name="comfort.pitch.a_w" dependencies=""/>
+      <Unknown name="comfort.pitch.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.pitch.mtvv" dependencies=""/>
+      <Unknown name="comfort.pitch.vdv" dependencies=""/>
+      <Unknown name="comfort.pitch.crest_factor" dependencies=""/>
+      <Unknown name="tire.front.force_rms" dependencies=""/>
+      <Unknown name="tire.front.force_rms_ratio" dependencies=""/>
+      <Unknown name="tire.front.load_min" dependencies=""/>
+      <Unknown name="tire.front.lift_off_margin" dependencies=""/>
+      <Unknown name="tire.rear.force_rms" dependencies=""/>
+      <Unknown name="tire.rear.force_rms_ratio" dependencies=""/>
+      <Unknown name="tire.rear.load_min" dependencies=""/>
+      <Unknown name="tire.rear.lift_off_margin" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

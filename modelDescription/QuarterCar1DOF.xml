@@ -53,6 +53,9 @@
     <ScalarVariable name="comfort.enabled" valueReference="50" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*, tire.force_rms, suspension.travel_*; issue 10) exactly over each step, with the ISO 2631-1 W_k filter appended to the state. Off: the bare exact step, those outputs 0">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static tire load (m_s + m_u) g">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.body.a_w" valueReference="60" causality="output" variability="continuous" initial="calculated" description="a_w: body.a weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the body; 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
@@ -92,6 +95,24 @@
     <ScalarVariable name="damping_to_optimum_ratio" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c / c_opt (Eq. 26.12)">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.body.crest_factor" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.body.a_w| over comfort.body.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_wf" valueReference="302" causality="output" variability="continuous" initial="calculated" description="a_wf: body.a weighted with ISO 2631-1 W_f (motion sickness, Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.msdv" valueReference="303" causality="output" variability="continuous" initial="calculated" description="MSDV = (integral of a_wf^2 dt)^(1/2) since the start, the motion sickness dose value (ISO 2631-1 9, Annex D); 0 while comfort.enabled is false">
+      <Real unit="m/s1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force_rms_ratio" valueReference="304" causality="output" variability="continuous" initial="calculated" description="tire.force_rms over the static tire load sprung_mass gravity (the road-holding figure of Eqs. 26.30-26.33); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.load_min" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Smallest total tire load since the start: the static load sprung_mass gravity plus the smallest tire.force (positive in compression); negative: the linear tire would pull (lift-off); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.lift_off_margin" valueReference="306" causality="output" variability="continuous" initial="calculated" description="tire.load_min over the static load sprung_mass gravity: 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -112,6 +133,12 @@
       <Unknown name="suspension.travel_accumulated" dependencies=""/>
       <Unknown name="suspension.travel_max_jounce" dependencies=""/>
       <Unknown name="suspension.travel_max_rebound" dependencies=""/>
+      <Unknown name="comfort.body.crest_factor" dependencies=""/>
+      <Unknown name="comfort.body.a_wf" dependencies=""/>
+      <Unknown name="comfort.body.msdv" dependencies=""/>
+      <Unknown name="tire.force_rms_ratio" dependencies=""/>
+      <Unknown name="tire.load_min" dependencies=""/>
+      <Unknown name="tire.lift_off_margin" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

@@ -46,6 +46,9 @@
     <ScalarVariable name="tire_damping" valueReference="18" causality="parameter" variability="fixed" description="c_p: tire damping (Eq. 26.35); Example 26.4 gives none">
       <Real unit="N.s/m" min="0" max="1e7" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static tire load (m_s + m_u) g">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
     <ScalarVariable name="body.z" valueReference="20" causality="output" variability="continuous" initial="exact" description="z_s: sprung-mass displacement from static equilibrium, inertial frame (Eq. 26.35); state, start value = initial condition">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
@@ -118,6 +121,54 @@
     <ScalarVariable name="optimum_damping" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c_opt = sqrt(K m_s / 2) sqrt((P + 2K)/P) (Eq. 26.29): the 2-DOF optimum with K, m_s and P, a reference only (the frame and secondary suspension are ignored)">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.enabled" valueReference="310" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*, tire.force_rms*, tire.load_min, tire.lift_off_margin, suspension.travel_*; issue 10) exactly over each step, with the ISO 2631-1 filters appended to the state. Off: the bare step, those outputs 0">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_w" valueReference="311" causality="output" variability="continuous" initial="calculated" description="a_w: body.a weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_w_rms" valueReference="312" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.body.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.mtvv" valueReference="313" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.body.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.vdv" valueReference="314" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.body.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_rms" valueReference="315" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the unweighted body.a since the start; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force_rms" valueReference="316" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the dynamic tire load tire.force since the start (Eqs. 26.25-26.33); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.travel_accumulated" valueReference="317" causality="output" variability="continuous" initial="calculated" description="Accumulated suspension travel, integral of |suspension.deflection_rate| dt since the start (Eq. 26.34, errata), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.travel_max_jounce" valueReference="318" causality="output" variability="continuous" initial="calculated" description="Largest suspension.deflection in jounce since the start, max(0, max deflection); 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.travel_max_rebound" valueReference="319" causality="output" variability="continuous" initial="calculated" description="Largest suspension travel in rebound since the start, max(0, -min suspension.deflection); 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.crest_factor" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.body.a_w| over comfort.body.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.a_wf" valueReference="302" causality="output" variability="continuous" initial="calculated" description="a_wf: body.a weighted with ISO 2631-1 W_f (motion sickness, Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.body.msdv" valueReference="303" causality="output" variability="continuous" initial="calculated" description="MSDV = (integral of a_wf^2 dt)^(1/2) since the start, the motion sickness dose value (ISO 2631-1 9, Annex D); 0 while comfort.enabled is false">
+      <Real unit="m/s1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force_rms_ratio" valueReference="304" causality="output" variability="continuous" initial="calculated" description="tire.force_rms over the static tire load (sprung_mass + frame_mass + unsprung_mass) gravity (the road-holding figure of Eqs. 26.30-26.33); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.load_min" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Smallest total tire load since the start: the static load (sprung_mass + frame_mass + unsprung_mass) gravity plus the smallest tire.force (positive in compression); negative: the linear tire would pull (lift-off); 0 while comfort.enabled is false">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.lift_off_margin" valueReference="306" causality="output" variability="continuous" initial="calculated" description="tire.load_min over the static load (sprung_mass + frame_mass + unsprung_mass) gravity: 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -140,6 +191,21 @@
       <Unknown name="secondary.damper_force" dependencies="road.h"/>
       <Unknown name="tire.deflection" dependencies="road.h"/>
       <Unknown name="tire.force" dependencies="road.h road.h_dot"/>
+      <Unknown name="comfort.body.a_w" dependencies=""/>
+      <Unknown name="comfort.body.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.body.mtvv" dependencies=""/>
+      <Unknown name="comfort.body.vdv" dependencies=""/>
+      <Unknown name="comfort.body.a_rms" dependencies=""/>
+      <Unknown name="tire.force_rms" dependencies=""/>
+      <Unknown name="suspension.travel_accumulated" dependencies=""/>
+      <Unknown name="suspension.travel_max_jounce" dependencies=""/>
+      <Unknown name="suspension.travel_max_rebound" dependencies=""/>
+      <Unknown name="comfort.body.crest_factor" dependencies=""/>
+      <Unknown name="comfort.body.a_wf" dependencies=""/>
+      <Unknown name="comfort.body.msdv" dependencies=""/>
+      <Unknown name="tire.force_rms_ratio" dependencies=""/>
+      <Unknown name="tire.load_min" dependencies=""/>
+      <Unknown name="tire.lift_off_margin" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

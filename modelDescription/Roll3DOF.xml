@@ -182,6 +182,45 @@
     <ScalarVariable name="roll_frequency_with_tires" valueReference="56" causality="calculatedParameter" variability="fixed" initial="calculated" description="sqrt(stability_margin_with_tires/J_x)/(2 pi): body roll frequency with the tires in series, unsprung inertia neglected">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.enabled" valueReference="310" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*; issue 10) exactly over each step, with the ISO 2631-1 filters appended to the state. Off: the bare step, those outputs 0">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.a_w" valueReference="311" causality="output" variability="continuous" initial="calculated" description="a_w: passenger.lateral_acceleration weighted with ISO 2631-1 W_d (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.a_w_rms" valueReference="312" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.passenger.lateral.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.mtvv" valueReference="313" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.passenger.lateral.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.vdv" valueReference="314" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.passenger.lateral.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.crest_factor" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.passenger.lateral.a_w| over comfort.passenger.lateral.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.a_wf" valueReference="316" causality="output" variability="continuous" initial="calculated" description="a_wf: passenger.vertical_acceleration weighted with ISO 2631-1 W_f (motion sickness, Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.msdv" valueReference="317" causality="output" variability="continuous" initial="calculated" description="MSDV = (integral of a_wf^2 dt)^(1/2) since the start, the motion sickness dose value (ISO 2631-1 9, Annex D); 0 while comfort.enabled is false">
+      <Real unit="m/s1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.roll.a_w" valueReference="320" causality="output" variability="continuous" initial="calculated" description="a_w: body.roll_acceleration weighted with ISO 2631-1 W_e (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.roll.a_w_rms" valueReference="321" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.roll.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.roll.mtvv" valueReference="322" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.roll.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.roll.vdv" valueReference="323" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.roll.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="rad/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.roll.crest_factor" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.roll.a_w| over comfort.roll.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -199,6 +238,18 @@
       <Unknown name="wheel.rear.roll" dependencies="road.rear.alpha"/>
       <Unknown name="wheel.rear.roll_rate" dependencies="road.front.alpha road.front.alpha_dot road.rear.alpha road.rear.alpha_dot"/>
       <Unknown name="tire.rear.moment" dependencies="road.front.alpha road.front.alpha_dot road.rear.alpha road.rear.alpha_dot"/>
+      <Unknown name="comfort.passenger.lateral.a_w" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.mtvv" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.vdv" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.crest_factor" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.a_wf" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.msdv" dependencies=""/>
+      <Unknown name="comfort.roll.a_w" dependencies=""/>
+      <Unknown name="comfort.roll.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.roll.mtvv" dependencies=""/>
+      <Unknown name="comfort.roll.vdv" dependencies=""/>
+      <Unknown name="comfort.roll.crest_factor" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

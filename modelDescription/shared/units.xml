@@ -8,6 +8,9 @@
   <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
   <!-- VDV (ISO 2631-1 6.3.2): no BaseUnit, FMI 2.0 exponents are integers -->
   <Unit name="m/s1.75"/>
+  <!-- MSDV (ISO 2631-1 Annex D) and the rotational VDV: no BaseUnit, as m/s1.75 -->
+  <Unit name="m/s1.5"/>
+  <Unit name="rad/s1.75"/>
   <Unit name="kg"><BaseUnit kg="1"/></Unit>
   <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
   <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>

@@ -18,14 +18,22 @@
 //!    `abs_integral`, `channels[k].max`/`min`;
 //! 4. FMU state: [x; f] and `Statistics::to_vec()` (restored with `from_slice`), bit for bit;
 //!    reset: `extend_state(x0)` and `ComfortStepper::statistics()`.
+//!
+//! A binding declares its channels and figures in a [`ComfortSpec`] ([`figure`]); for a model
+//! stepped by an integrator (`integrate::OdeModel`), [`WithComfort`] ([`ode`]) appends the
+//! filters and accumulators to the ODE state instead.
 
 mod exact;
+pub mod figure;
 pub mod iri;
+pub mod ode;
 pub mod statistics;
 pub mod stepper;
 pub mod system;
 pub mod weighting;
 
+pub use figure::{ComfortSpec, Figure};
+pub use ode::{ComfortOutput, WithComfort};
 pub use statistics::{ChannelStatistics, Statistics, RUNNING_TIME};
 pub use stepper::ComfortStepper;
 pub use system::{Channel, WeightedSystem};

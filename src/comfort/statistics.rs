@@ -51,7 +51,7 @@ impl ChannelStatistics {
         ]
     }
 
-    fn from_array(v: &[f64]) -> ChannelStatistics {
+    pub(crate) fn from_array(v: &[f64]) -> ChannelStatistics {
         ChannelStatistics {
             square_integral: v[0],
             fourth_integral: v[1],
@@ -61,6 +61,48 @@ impl ChannelStatistics {
             min: v[5],
             abs_integral: v[6],
         }
+    }
+}
+
+impl ChannelStatistics {
+    /// r.m.s. over `time`, (∫ a² dt / T)^½ (ISO 2631-1 §6.1); 0 before any step.
+    pub fn rms(&self, time: f64) -> f64 {
+        if time > 0.0 {
+            (self.square_integral / time).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// MTVV, the maximum of the running r.m.s. (ISO 2631-1 §6.3.1).
+    pub fn mtvv(&self) -> f64 {
+        self.max_running_mean_square.sqrt()
+    }
+
+    /// Peak |a| (0 before any step).
+    pub fn peak(&self) -> f64 {
+        self.max.max(-self.min).max(0.0)
+    }
+
+    /// Crest factor, peak |a| over the r.m.s. over `time` (ISO 2631-1 §6.2); 0 for a zero
+    /// signal.
+    pub fn crest_factor(&self, time: f64) -> f64 {
+        let rms = self.rms(time);
+        if rms > 0.0 {
+            self.peak() / rms
+        } else {
+            0.0
+        }
+    }
+
+    /// VDV = (∫ a⁴ dt)^¼ [m/s^1.75] (ISO 2631-1 §6.3.2).
+    pub fn vdv(&self) -> f64 {
+        self.fourth_integral.powf(0.25)
+    }
+
+    /// MSDV = (∫ a² dt)^½ [m/s^1.5] (ISO 2631-1 Annex D, for a Wf channel).
+    pub fn msdv(&self) -> f64 {
+        self.square_integral.sqrt()
     }
 }
 
@@ -106,11 +148,7 @@ impl Statistics {
 
     /// r.m.s. since the start, (∫ a² dt / T)^½ (ISO 2631-1 §6.1); 0 before any step.
     pub fn rms(&self, k: usize) -> f64 {
-        if self.time > 0.0 {
-            (self.channels[k].square_integral / self.time).sqrt()
-        } else {
-            0.0
-        }
+        self.channels[k].rms(self.time)
     }
 
     /// The running r.m.s. now (exponential form of ISO 2631-1 §6.3.1, τ = 1 s).
@@ -120,28 +158,22 @@ impl Statistics {
 
     /// MTVV, the maximum of the running r.m.s. (ISO 2631-1 §6.3.1).
     pub fn mtvv(&self, k: usize) -> f64 {
-        self.channels[k].max_running_mean_square.sqrt()
+        self.channels[k].mtvv()
     }
 
     /// Peak |a| (0 before any step).
     pub fn peak(&self, k: usize) -> f64 {
-        let c = &self.channels[k];
-        c.max.max(-c.min).max(0.0)
+        self.channels[k].peak()
     }
 
     /// Crest factor, peak |a| over r.m.s. (ISO 2631-1 §6.2); 0 for a zero signal.
     pub fn crest_factor(&self, k: usize) -> f64 {
-        let rms = self.rms(k);
-        if rms > 0.0 {
-            self.peak(k) / rms
-        } else {
-            0.0
-        }
+        self.channels[k].crest_factor(self.time)
     }
 
     /// VDV = (∫ a⁴ dt)^¼ [m/s^1.75] (ISO 2631-1 §6.3.2).
     pub fn vdv(&self, k: usize) -> f64 {
-        self.channels[k].fourth_integral.powf(0.25)
+        self.channels[k].vdv()
     }
 
     /// ∫ |a| dt.
@@ -151,6 +183,6 @@ impl Statistics {
 
     /// MSDV = (∫ a² dt)^½ [m/s^1.5] (ISO 2631-1 Annex D, for a Wf channel).
     pub fn msdv(&self, k: usize) -> f64 {
-        self.channels[k].square_integral.sqrt()
+        self.channels[k].msdv()
     }
 }

@@ -4,18 +4,22 @@
 
 use nalgebra::DVector;
 
-use crate::comfort::{Channel, ComfortStepper, Statistics, WeightedSystem, Weighting};
-use crate::linear::{Observation, OutputRow, SecondOrderSystem, StateSpace};
+pub use crate::comfort::{ComfortSpec, Figure};
+use crate::comfort::{Channel, ComfortStepper, Statistics, WeightedSystem};
+use crate::linear::{OutputRow, SecondOrderSystem, StateSpace};
 
-/// The quarter cars' comfort outputs (issue 10) from the generated `vr` module of either
-/// quarter car (the compiler checks both declare them): W_k on the body acceleration, the
-/// unweighted body acceleration, the dynamic tire load, the relative velocity of the travel
-/// integral (Eq. 26.34, corrected: docs/chapter-notes.md) and the suspension deflection.
+/// The quarter cars' comfort outputs (issue 10) from the generated `vr` module of any quarter
+/// car (the compiler checks each declares them): W_k on the body acceleration (and its crest
+/// factor), the unweighted body acceleration, the dynamic tire load (r.m.s., its ratio to the
+/// static load, the smallest total load and the lift-off margin), the relative velocity of the
+/// travel integral (Eq. 26.34, corrected: docs/chapter-notes.md), the suspension deflection,
+/// and W_f on the body acceleration (MSDV).
 macro_rules! quarter_car_comfort {
-    ($vr:ident, $values:expr, $body_a:expr, $tire:expr, $travel:expr, $deflection:expr $(,)?) => {{
+    ($vr:ident, $values:expr, $body_a:expr, $tire:expr, $static_load:expr, $travel:expr,
+     $deflection:expr $(,)?) => {{
         use crate::comfort::Weighting;
         use crate::fmus::comfort_outputs::{ComfortSpec, Figure};
-        let body_a = $body_a;
+        let (body_a, load) = ($body_a, $static_load);
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
             ..ComfortSpec::default()
@@ -25,61 +29,105 @@ macro_rules! quarter_car_comfort {
         .figure($vr::COMFORT_BODY_A_W_RMS, Figure::Rms)
         .figure($vr::COMFORT_BODY_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_BODY_VDV, Figure::Vdv)
-        .channel(body_a, None)
+        .figure($vr::COMFORT_BODY_CREST_FACTOR, Figure::CrestFactor)
+        .channel(body_a.clone(), None)
         .figure($vr::COMFORT_BODY_A_RMS, Figure::Rms)
         .channel($tire, None)
         .figure($vr::TIRE_FORCE_RMS, Figure::Rms)
+        .figure($vr::TIRE_FORCE_RMS_RATIO, Figure::RmsRatio(load))
+        .figure($vr::TIRE_LOAD_MIN, Figure::MinTotal(load))
+        .figure($vr::TIRE_LIFT_OFF_MARGIN, Figure::LiftOffMargin(load))
         .channel($travel, None)
         .figure($vr::SUSPENSION_TRAVEL_ACCUMULATED, Figure::AbsIntegral)
         .channel($deflection, None)
         .figure($vr::SUSPENSION_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
         .figure($vr::SUSPENSION_TRAVEL_MAX_REBOUND, Figure::MaxNegative)
+        .channel(body_a, Some(Weighting::Wf))
+        .figure($vr::COMFORT_BODY_A_WF, Figure::Signal)
+        .figure($vr::COMFORT_BODY_MSDV, Figure::Msdv)
     }};
 }
-pub(crate) use quarter_car_comfort;
 
-/// Which figure of a channel an output reports.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Figure {
-    /// The (weighted) signal now.
-    Signal,
-    /// r.m.s. since the start (ISO 2631-1 §6.1).
-    Rms,
-    /// Maximum transient vibration value (ISO 2631-1 §6.3.1, τ = 1 s).
-    Mtvv,
-    /// Vibration dose value (ISO 2631-1 §6.3.2).
-    Vdv,
-    /// ∫ |a| dt (the accumulated suspension travel of Eq. 26.34, errata).
-    AbsIntegral,
-    /// max(0, max a) since the start (e.g. the largest jounce).
-    MaxPositive,
-    /// max(0, −min a) since the start (e.g. the largest rebound).
-    MaxNegative,
+/// The half cars' comfort outputs (issue 10) from the generated `vr` module of either half car:
+/// W_k on the heave acceleration (and W_f, MSDV) and at the seat (`seat.position`), W_e on the
+/// pitch acceleration, and the dynamic tire load of each axle against its static load
+/// (`loads`: front, rear).
+macro_rules! half_car_comfort {
+    ($vr:ident, $values:expr, $car:ident, $seat:expr, $tires:expr, $loads:expr $(,)?) => {{
+        use crate::comfort::Weighting;
+        use crate::fmus::comfort_outputs::{ComfortSpec, Figure};
+        let (heave, [front, rear], [front_load, rear_load]) =
+            ($car::heave_acceleration(), $tires, $loads);
+        ComfortSpec {
+            enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
+            ..ComfortSpec::default()
+        }
+        .channel(heave.clone(), Some(Weighting::Wk))
+        .figure($vr::COMFORT_BODY_A_W, Figure::Signal)
+        .figure($vr::COMFORT_BODY_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_BODY_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_BODY_VDV, Figure::Vdv)
+        .figure($vr::COMFORT_BODY_CREST_FACTOR, Figure::CrestFactor)
+        .channel(heave.clone(), None)
+        .figure($vr::COMFORT_BODY_A_RMS, Figure::Rms)
+        .channel(heave, Some(Weighting::Wf))
+        .figure($vr::COMFORT_BODY_A_WF, Figure::Signal)
+        .figure($vr::COMFORT_BODY_MSDV, Figure::Msdv)
+        .channel($car::point_acceleration($seat), Some(Weighting::Wk))
+        .figure($vr::COMFORT_SEAT_A_W, Figure::Signal)
+        .figure($vr::COMFORT_SEAT_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_SEAT_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_SEAT_VDV, Figure::Vdv)
+        .figure($vr::COMFORT_SEAT_CREST_FACTOR, Figure::CrestFactor)
+        .channel($car::pitch_acceleration(), Some(Weighting::We))
+        .figure($vr::COMFORT_PITCH_A_W, Figure::Signal)
+        .figure($vr::COMFORT_PITCH_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_PITCH_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_PITCH_VDV, Figure::Vdv)
+        .figure($vr::COMFORT_PITCH_CREST_FACTOR, Figure::CrestFactor)
+        .channel(front, None)
+        .figure($vr::TIRE_FRONT_FORCE_RMS, Figure::Rms)
+        .figure($vr::TIRE_FRONT_FORCE_RMS_RATIO, Figure::RmsRatio(front_load))
+        .figure($vr::TIRE_FRONT_LOAD_MIN, Figure::MinTotal(front_load))
+        .figure($vr::TIRE_FRONT_LIFT_OFF_MARGIN, Figure::LiftOffMargin(front_load))
+        .channel(rear, None)
+        .figure($vr::TIRE_REAR_FORCE_RMS, Figure::Rms)
+        .figure($vr::TIRE_REAR_FORCE_RMS_RATIO, Figure::RmsRatio(rear_load))
+        .figure($vr::TIRE_REAR_LOAD_MIN, Figure::MinTotal(rear_load))
+        .figure($vr::TIRE_REAR_LIFT_OFF_MARGIN, Figure::LiftOffMargin(rear_load))
+    }};
 }
 
-/// What a binding declares: the channels and which output reports which figure of which
-/// channel, and whether the statistics are computed (`comfort.enabled`).
-#[derive(Clone, Debug, Default)]
-pub struct ComfortSpec {
-    pub enabled: bool,
-    pub channels: Vec<(Observation, Option<Weighting>)>,
-    /// (value reference, channel, figure)
-    pub figures: Vec<(u32, usize, Figure)>,
+/// The roll models' comfort outputs (issue 10) from the generated `vr` module of either roll
+/// model, over their signal type (`Observation`s of the linear Roll3DOF, outputs of an ODE
+/// model): W_d on the passenger's lateral acceleration, W_f on the vertical one (MSDV), W_e on
+/// the roll acceleration.
+macro_rules! roll_comfort {
+    ($vr:ident, $values:expr, $lateral:expr, $vertical:expr, $roll:expr $(,)?) => {{
+        use crate::comfort::{ComfortSpec, Figure, Weighting};
+        ComfortSpec {
+            enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
+            ..ComfortSpec::default()
+        }
+        .channel($lateral, Some(Weighting::Wd))
+        .figure($vr::COMFORT_PASSENGER_LATERAL_A_W, Figure::Signal)
+        .figure($vr::COMFORT_PASSENGER_LATERAL_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_PASSENGER_LATERAL_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_PASSENGER_LATERAL_VDV, Figure::Vdv)
+        .figure($vr::COMFORT_PASSENGER_LATERAL_CREST_FACTOR, Figure::CrestFactor)
+        .channel($vertical, Some(Weighting::Wf))
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_A_WF, Figure::Signal)
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_MSDV, Figure::Msdv)
+        .channel($roll, Some(Weighting::We))
+        .figure($vr::COMFORT_ROLL_A_W, Figure::Signal)
+        .figure($vr::COMFORT_ROLL_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_ROLL_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_ROLL_VDV, Figure::Vdv)
+        .figure($vr::COMFORT_ROLL_CREST_FACTOR, Figure::CrestFactor)
+    }};
 }
 
-impl ComfortSpec {
-    pub fn channel(mut self, observation: Observation, weighting: Option<Weighting>) -> Self {
-        self.channels.push((observation, weighting));
-        self
-    }
-
-    /// Output `vr` is `figure` of the last channel added.
-    pub fn figure(mut self, vr: u32, figure: Figure) -> Self {
-        let k = self.channels.len().saturating_sub(1);
-        self.figures.push((vr, k, figure));
-        self
-    }
-}
+pub(crate) use {half_car_comfort, quarter_car_comfort, roll_comfort};
 
 /// Most sub-intervals (ρ η ≤ 1, `ComfortStepper`) one step may take: a longer step of a stiff
 /// model is refused instead of hanging the master.
@@ -163,16 +211,8 @@ impl ComfortRun {
 
     /// Figure `figure` of channel `k` with the state x and the road (h, r) now.
     pub fn value(&self, k: usize, figure: Figure, x: &DVector<f64>, h: &[f64], r: &[f64]) -> f64 {
-        let s = &self.statistics;
-        match figure {
-            Figure::Signal => self.stepper.system().signal(k, &self.full_state(x), h, r),
-            Figure::Rms => s.rms(k),
-            Figure::Mtvv => s.mtvv(k),
-            Figure::Vdv => s.vdv(k),
-            Figure::AbsIntegral => s.abs_integral(k),
-            Figure::MaxPositive => s.channels[k].max.max(0.0),
-            Figure::MaxNegative => (-s.channels[k].min).max(0.0),
-        }
+        let signal = || self.stepper.system().signal(k, &self.full_state(x), h, r);
+        figure.value(&self.statistics, k, signal)
     }
 
     /// Filter states then the statistics, appended to `out` (the FMU state after x).

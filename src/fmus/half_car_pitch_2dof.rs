@@ -1,6 +1,7 @@
 //! HalfCarPitch2DOF: Eq. 26.66 with the interconnection of Eqs. 26.114-26.118
 //! (modelDescription/HalfCarPitch2DOF.xml).
 
+use super::comfort_outputs::half_car_comfort;
 use super::half_car_common::{half_car_calculated, half_car_parameters};
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
@@ -46,7 +47,12 @@ impl LinearBinding for HalfCarPitch2DofFmu {
         let system = car.system();
         let summary = HalfCarSummary::new(&body, &front, &rear, &system);
         let (a, b) = (body.front_distance, -body.rear_distance);
+        // Static axle loads: the sprung-mass shares m_s b/l, m_s a/l (Eq. 26.78) times g.
+        let loads = [summary.front_mass_share, summary.rear_mass_share].map(|m| m * p.gravity);
+        let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
+        let spec = half_car_comfort!(vr, v, HalfCar2Dof, car.seat_position, tires, loads);
         let setup = LinearSetup::new(system)
+            .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
             .state(1, vr::BODY_PITCH, vr::BODY_PITCH_RATE, v)
             .output(vr::BODY_A, HalfCar2Dof::heave_acceleration())

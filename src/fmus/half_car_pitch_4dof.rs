@@ -1,5 +1,6 @@
 //! HalfCarPitch4DOF: Eq. 26.112 (modelDescription/HalfCarPitch4DOF.xml).
 
+use super::comfort_outputs::half_car_comfort;
 use super::half_car_common::{half_car_calculated, half_car_parameters};
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
@@ -50,7 +51,15 @@ impl LinearBinding for HalfCarPitch4DofFmu {
         let summary = HalfCarSummary::new(&body, &front, &rear, &system);
         let (hop_front, hop_rear) = car.wheel_hop_frequencies();
         let (a, b) = (body.front_distance, -body.rear_distance);
+        // Static axle loads: the sprung-mass shares (Eq. 26.78) and the axle's unsprung mass.
+        let loads = [
+            (summary.front_mass_share + p.front_unsprung_mass) * p.gravity,
+            (summary.rear_mass_share + p.rear_unsprung_mass) * p.gravity,
+        ];
+        let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
+        let spec = half_car_comfort!(vr, v, HalfCar4Dof, car.seat_position, tires, loads);
         let setup = LinearSetup::new(system)
+            .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
             .state(1, vr::BODY_PITCH, vr::BODY_PITCH_RATE, v)
             .state(2, vr::WHEEL_FRONT_Z, vr::WHEEL_FRONT_V, v)

@@ -35,6 +35,7 @@ impl LinearBinding for QuarterCar1DofFmu {
             v,
             car.body_acceleration(),
             car.tire_force(),
+            p.sprung_mass * p.gravity, // static load m g
             travel,
             car.suspension_deflection(),
         );

@@ -46,6 +46,7 @@ impl LinearBinding for QuarterCar2DofFmu {
             v,
             car.body_acceleration(),
             tire.force(),
+            (p.sprung_mass + p.unsprung_mass) * p.gravity, // static load (m_s + m_u) g
             travel,
             suspension.deflection(),
         );

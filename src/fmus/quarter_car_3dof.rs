@@ -1,5 +1,6 @@
 //! QuarterCar3DOF: Eq. 26.35, secondary suspension (modelDescription/QuarterCar3DOF.xml).
 
+use super::comfort_outputs::quarter_car_comfort;
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
@@ -35,7 +36,17 @@ impl LinearBinding for QuarterCar3DofFmu {
         let system = car.system();
         let (omegas, _) = system.undamped_modes();
         let (main, secondary, tire) = (car.suspension(), car.secondary(), car.tire());
+        let spec = quarter_car_comfort!(
+            vr,
+            v,
+            Car::acceleration(Car::BODY),
+            tire.force(),
+            (p.sprung_mass + p.frame_mass + p.unsprung_mass) * p.gravity, // static load
+            main.deflection_rate(),
+            main.deflection(),
+        );
         Ok(LinearSetup::new(system)
+            .comfort(spec)
             .state(Car::BODY, vr::BODY_Z, vr::BODY_V, v)
             .state(Car::FRAME, vr::FRAME_Z, vr::FRAME_V, v)
             .state(Car::WHEEL, vr::WHEEL_Z, vr::WHEEL_V, v)

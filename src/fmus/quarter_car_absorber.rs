@@ -1,6 +1,7 @@
 //! QuarterCarAbsorber: Eq. 26.38, dynamic vibration absorber on the unsprung mass
 //! (modelDescription/QuarterCarAbsorber.xml).
 
+use super::comfort_outputs::quarter_car_comfort;
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
@@ -37,7 +38,17 @@ impl LinearBinding for QuarterCarAbsorberFmu {
         let (omegas, _) = system.undamped_modes();
         let (suspension, absorber, tire) = (car.suspension(), car.absorber(), car.tire());
         let (k_opt, c_opt) = car.optimum_absorber();
+        let spec = quarter_car_comfort!(
+            vr,
+            v,
+            Car::acceleration(Car::BODY),
+            tire.force(),
+            (p.sprung_mass + p.absorber_mass + p.unsprung_mass) * p.gravity, // static load
+            suspension.deflection_rate(),
+            suspension.deflection(),
+        );
         Ok(LinearSetup::new(system)
+            .comfort(spec)
             .state(Car::BODY, vr::BODY_Z, vr::BODY_V, v)
             .state(Car::ABSORBER, vr::ABSORBER_Z, vr::ABSORBER_V, v)
             .state(Car::WHEEL, vr::WHEEL_Z, vr::WHEEL_V, v)

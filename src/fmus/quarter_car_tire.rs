@@ -1,6 +1,7 @@
 //! QuarterCarTire: ring-chain tire reduced by component mode synthesis, Eqs. 26.39-26.42
 //! (modelDescription/QuarterCarTire.xml). The eta coordinates are states without outputs.
 
+use super::comfort_outputs::quarter_car_comfort;
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
@@ -49,7 +50,20 @@ impl LinearBinding for QuarterCarTireFmu {
         let (omegas, _) = system.undamped_modes();
         let internal = car.modes().internal_frequencies;
         let suspension = car.suspension();
+        // Static load: the body, the wheel and every tire ring, (m_s + m_u + n m_0) g.
+        let rings = car.tire.ring_count as f64 * car.tire.ring_mass;
+        let static_load = (p.sprung_mass + p.unsprung_mass + rings) * p.gravity;
+        let spec = quarter_car_comfort!(
+            vr,
+            v,
+            car.body_acceleration(),
+            car.tire_force(),
+            static_load,
+            suspension.deflection_rate(),
+            suspension.deflection(),
+        );
         Ok(LinearSetup::new(system)
+            .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
             .state(1, vr::WHEEL_Z, vr::WHEEL_V, v)
             .output(vr::BODY_A, car.body_acceleration())

@@ -1,9 +1,12 @@
 //! Roll1DOF: Eq. 26.119 (nonlinear), integrated by the ODE slave (modelDescription/Roll1DOF.xml).
 
+use super::comfort_outputs::roll_comfort;
 use super::ode_slave::{OdeBinding, OdeSetup};
+use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll1DOF::{vr, Parameters, DESCRIPTION};
+use crate::integrate::Road;
 use crate::models::roll::{Roll1Dof, RollOutput};
 
 pub struct Roll1DofFmu;
@@ -80,8 +83,15 @@ macro_rules! roll_calculated {
 
 pub(crate) use {roll_body, roll_calculated};
 
+/// The road lines at the start (slopes and their rates) of a roll FMU, front then rear.
+pub(crate) fn initial_road(v: &Values) -> ([f64; 2], [f64; 2]) {
+    let get = |i: usize| v.get(ROAD[i].0);
+    let rate = |i: usize| v.get(ROAD[i].1);
+    ([get(0), get(1)], [rate(0), rate(1)])
+}
+
 impl OdeBinding for Roll1DofFmu {
-    type Model = Roll1Dof;
+    type Model = WithComfort<Roll1Dof>;
 
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
@@ -91,30 +101,47 @@ impl OdeBinding for Roll1DofFmu {
         &ROAD
     }
 
-    fn build(v: &Values) -> Result<OdeSetup<Roll1Dof>, String> {
+    fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
+        use ComfortOutput::Model as M;
         let p = Parameters::from_values(v);
         let car: Roll1Dof = roll_body!(p);
         car.validate()?;
-        let alpha = [v.get(vr::ROAD_FRONT_ALPHA), v.get(vr::ROAD_REAR_ALPHA)];
+        let (alpha, rate) = initial_road(v);
         let x0 = car.state_from(v.get(vr::BODY_ROLL), v.get(vr::BODY_ROLL_RATE), alpha);
-        let mut setup = OdeSetup::new(car, x0.to_vec())
-            .output(vr::BODY_ROLL, RollOutput::Roll)
-            .output(vr::BODY_ROLL_RATE, RollOutput::RollRate)
-            .output(vr::BODY_ROLL_ACCELERATION, RollOutput::RollAcceleration)
-            .output(vr::SUSPENSION_FRONT_MOMENT, RollOutput::SuspensionMoment(0))
-            .output(vr::SUSPENSION_REAR_MOMENT, RollOutput::SuspensionMoment(1))
+        let spec = roll_comfort!(
+            vr,
+            v,
+            RollOutput::PassengerLateral,
+            RollOutput::PassengerVertical,
+            RollOutput::RollAcceleration,
+        );
+        let model = WithComfort::new(car, &spec);
+        let road = Road {
+            value: &alpha,
+            slope: &rate,
+        };
+        let x0 = model.initial_state(&x0, &road);
+        let mut setup = OdeSetup::new(model, x0)
+            .output(vr::BODY_ROLL, M(RollOutput::Roll))
+            .output(vr::BODY_ROLL_RATE, M(RollOutput::RollRate))
+            .output(vr::BODY_ROLL_ACCELERATION, M(RollOutput::RollAcceleration))
+            .output(vr::SUSPENSION_FRONT_MOMENT, M(RollOutput::SuspensionMoment(0)))
+            .output(vr::SUSPENSION_REAR_MOMENT, M(RollOutput::SuspensionMoment(1)))
             .output(
                 vr::PASSENGER_LATERAL_ACCELERATION,
-                RollOutput::PassengerLateral,
+                M(RollOutput::PassengerLateral),
             )
             .output(
                 vr::PASSENGER_VERTICAL_ACCELERATION,
-                RollOutput::PassengerVertical,
+                M(RollOutput::PassengerVertical),
             )
             .output(
                 vr::PASSENGER_LATERAL_SPECIFIC_FORCE,
-                RollOutput::PassengerLateralSpecificForce,
+                M(RollOutput::PassengerLateralSpecificForce),
             );
+        for (vr, k, figure) in spec.figures {
+            setup = setup.output(vr, ComfortOutput::Figure(k, figure));
+        }
         for (vr, value) in roll_calculated!(vr, car) {
             setup = setup.calculated(vr, value);
         }

@@ -2,13 +2,16 @@
 //! unsprung roll inertias are positive; with one of them zero (Eq. 26.128, the default of
 //! Example 26.12) the first-order model of `models::roll::three_dof` on the ODE slave.
 
+use super::comfort_outputs::roll_comfort;
 use super::either_slave::Choice;
 use super::linear_slave::{LinearBinding, LinearSetup};
 use super::ode_slave::{OdeBinding, OdeSetup};
-use super::roll_1dof::{roll_body, roll_calculated};
+use super::roll_1dof::{initial_road, roll_body, roll_calculated};
+use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll3DOF::{vr, Parameters, DESCRIPTION};
+use crate::integrate::Road;
 use crate::models::roll::{Roll3Dof, Roll3DofOutput as O, TireRoll};
 
 /// Road inputs: (slope, slope rate) at the front and rear axle.
@@ -93,7 +96,15 @@ impl LinearBinding for Roll3DofLinearFmu {
 
     fn build(v: &Values) -> Result<LinearSetup, String> {
         let car = model(v)?;
+        let spec = roll_comfort!(
+            vr,
+            v,
+            car.observation(O::PassengerLateral),
+            car.observation(O::PassengerVertical),
+            car.observation(O::RollAcceleration),
+        );
         let mut setup = LinearSetup::new(car.system())
+            .comfort(spec)
             .state(0, vr::BODY_ROLL, vr::BODY_ROLL_RATE, v)
             .state(1, vr::WHEEL_FRONT_ROLL, vr::WHEEL_FRONT_ROLL_RATE, v)
             .state(2, vr::WHEEL_REAR_ROLL, vr::WHEEL_REAR_ROLL_RATE, v);
@@ -114,7 +125,7 @@ impl LinearBinding for Roll3DofLinearFmu {
 pub struct Roll3DofReducedFmu;
 
 impl OdeBinding for Roll3DofReducedFmu {
-    type Model = Roll3Dof;
+    type Model = WithComfort<Roll3Dof>;
 
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
@@ -124,7 +135,8 @@ impl OdeBinding for Roll3DofReducedFmu {
         &ROAD
     }
 
-    fn build(v: &Values) -> Result<OdeSetup<Roll3Dof>, String> {
+    fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
+        use ComfortOutput::Model as M;
         let car = model(v)?;
         let phi = [vr::BODY_ROLL, vr::WHEEL_FRONT_ROLL, vr::WHEEL_REAR_ROLL].map(|r| v.get(r));
         let rate = [
@@ -133,16 +145,34 @@ impl OdeBinding for Roll3DofReducedFmu {
             vr::WHEEL_REAR_ROLL_RATE,
         ]
         .map(|r| v.get(r));
-        let alpha = [v.get(vr::ROAD_FRONT_ALPHA), v.get(vr::ROAD_REAR_ALPHA)];
-        let mut setup = OdeSetup::new(car, car.state_from(phi, rate, alpha))
-            .output(vr::BODY_ROLL, O::Roll)
-            .output(vr::BODY_ROLL_RATE, O::RollRate)
-            .output(vr::WHEEL_FRONT_ROLL_RATE, O::WheelRollRate(0))
-            .output(vr::WHEEL_REAR_ROLL_RATE, O::WheelRollRate(1));
+        let (alpha, alpha_rate) = initial_road(v);
+        let spec = roll_comfort!(
+            vr,
+            v,
+            O::PassengerLateral,
+            O::PassengerVertical,
+            O::RollAcceleration
+        );
+        let calculated = all_calculated(&car);
+        let x0 = car.state_from(phi, rate, alpha);
+        let model = WithComfort::new(car, &spec);
+        let road = Road {
+            value: &alpha,
+            slope: &alpha_rate,
+        };
+        let x0 = model.initial_state(&x0, &road);
+        let mut setup = OdeSetup::new(model, x0)
+            .output(vr::BODY_ROLL, M(O::Roll))
+            .output(vr::BODY_ROLL_RATE, M(O::RollRate))
+            .output(vr::WHEEL_FRONT_ROLL_RATE, M(O::WheelRollRate(0)))
+            .output(vr::WHEEL_REAR_ROLL_RATE, M(O::WheelRollRate(1)));
         for (vr, o) in OUTPUTS {
-            setup = setup.output(vr, o);
+            setup = setup.output(vr, M(o));
         }
-        for (vr, value) in all_calculated(&car) {
+        for (vr, k, figure) in spec.figures {
+            setup = setup.output(vr, ComfortOutput::Figure(k, figure));
+        }
+        for (vr, value) in calculated {
             setup = setup.calculated(vr, value);
         }
         Ok(setup)
