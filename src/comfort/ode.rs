@@ -7,12 +7,18 @@
 //! a_raw) the accumulators follow
 //! - (∫a²)' = a², (∫a⁴)' = a⁴, (∫|a|)' = |a| (within the integrator's tolerance);
 //! - the running mean square E' = (a² − E)/τ (ISO 2631-1 §6.3.1, exponential form, τ = 1 s);
-//! - the extremes as trackers: M' = max(v', 0) while v ≥ M, else 0, for v = E (MTVV), a (max)
-//!   and −a (min). With the derivative of v known (a' = c·f' + d a_raw', E' above) M follows
-//!   v exactly while v rises above its past maximum: the maxima are those of the integrated
-//!   solution, not sampled at communication points. A tracker's derivative is
-//!   discontinuous where v turns, which the step-size control resolves by shorter steps; only
-//!   the trackers a figure needs run (else their derivative is 0), likewise ∫|a|.
+//! - the extremes as trackers: M' = max(v', 0) + (v − M)/τ_c while v ≥ M, else 0, for v = E
+//!   (MTVV), a (max) and −a (min). With the derivative of v known (a' = c·f' + d a_raw', E'
+//!   above) M follows v while v rises above its past maximum: the maxima are those of the
+//!   integrated solution, not sampled at communication points. The switch makes M'
+//!   discontinuous where v crosses M, which a Runge-Kutta step integrates to first order only
+//!   (and its embedded error estimate may not see): the term (v − M)/τ_c, zero at the switch,
+//!   closes the gap left there within a few τ_c = [`CATCH_UP`] while v keeps rising (a
+//!   stiffness of 1/τ_c only while it does). Only the trackers a figure needs run (else their
+//!   derivative is 0), likewise ∫|a|.
+//! - Jumps: a signal that jumps at a communication point (a road rate through a damper, not
+//!   filtered) is tracked from its value after the jump: the integrator sees no jump. Weighted
+//!   signals (every filter here is strictly proper) are continuous.
 //!
 //! The error norm of the integrator is the r.m.s. over every state: the appended states dilute
 //! the model's share (the model's own states are integrated slightly less tightly than without
@@ -67,10 +73,14 @@ pub struct WithComfort<M: OdeModel> {
     accumulators: usize,
 }
 
-/// Largest v' ≥ 0 while v is at or above its tracked maximum m.
+/// Time constant τ_c \[s\] with which a tracked maximum closes a gap to the signal above it
+/// (module documentation).
+pub const CATCH_UP: f64 = 0.01;
+
+/// The rate of a tracked maximum m of v (module documentation).
 fn tracker(v: f64, m: f64, dv: f64) -> f64 {
-    if v >= m && dv > 0.0 {
-        dv
+    if v >= m {
+        dv.max(0.0) + (v - m) / CATCH_UP
     } else {
         0.0
     }
