@@ -89,7 +89,9 @@ fn road(steps: usize) -> Vec<f64> {
     let mut state = 12345u64;
     let mut h = vec![0.0];
     for _ in 0..steps {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         let u = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
         h.push(h.last().unwrap() + 0.008 * u);
     }
@@ -103,7 +105,15 @@ fn integrate<M: OdeModel>(model: &M, x: &mut [f64], heights: &[f64], dt: f64, rt
         let (t0, r) = (k as f64 * dt, [(pair[1] - pair[0]) / dt]);
         let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
             let u = [pair[0] + r[0] * (tau - t0)];
-            model.derivatives(tau, x, &Road { value: &u, slope: &r }, dx);
+            model.derivatives(
+                tau,
+                x,
+                &Road {
+                    value: &u,
+                    slope: &r,
+                },
+                dx,
+            );
         };
         solver.integrate(f, t0, t0 + dt, x).unwrap();
     }
@@ -145,7 +155,10 @@ fn integrated_statistics_equal_the_exact_ones() {
         stepper.advance(&mut state, &mut stats, &[pair[0]], &[r], dt);
     }
     // Integrated: WithComfort on the ODE, its initial state from rest.
-    let model = WithComfort::new(Car(CAR), &spec(true, Out::Acceleration, Out::TireForce, Out::Deflection));
+    let model = WithComfort::new(
+        Car(CAR),
+        &spec(true, Out::Acceleration, Out::TireForce, Out::Deflection),
+    );
     let at_rest = Road {
         value: &[0.0],
         slope: &[0.0],
@@ -188,10 +201,19 @@ fn integrated_statistics_equal_the_exact_ones() {
 #[test]
 fn disabled_is_the_bare_model() {
     let heights = road(50);
-    let off = WithComfort::new(Car(CAR), &spec(false, Out::Acceleration, Out::TireForce, Out::Deflection));
+    let off = WithComfort::new(
+        Car(CAR),
+        &spec(false, Out::Acceleration, Out::TireForce, Out::Deflection),
+    );
     assert_eq!(off.dimension(), 2);
     assert_eq!(off.nominal(), Car(CAR).nominal());
-    let mut x = off.initial_state(&[0.01, -0.2], &Road { value: &[0.0], slope: &[0.0] });
+    let mut x = off.initial_state(
+        &[0.01, -0.2],
+        &Road {
+            value: &[0.0],
+            slope: &[0.0],
+        },
+    );
     let mut bare = vec![0.01, -0.2];
     integrate(&off, &mut x, &heights, 0.01, 1e-9);
     integrate(&Car(CAR), &mut bare, &heights, 0.01, 1e-9);

@@ -141,7 +141,9 @@ impl<M: OdeModel> WithComfort<M> {
     /// Channel `k`'s (weighted) signal.
     fn signal(&self, k: usize, t: f64, x: &[f64], road: &Road) -> f64 {
         let c = &self.channels[k];
-        let raw = self.model.output(c.output, t, &x[..self.model_states], road);
+        let raw = self
+            .model
+            .output(c.output, t, &x[..self.model_states], road);
         match &c.filter {
             Some(f) => f.output(&x[c.offset..c.offset + f.order()], raw),
             None => raw,
@@ -155,7 +157,12 @@ impl<M: OdeModel> WithComfort<M> {
         }
         let at = |e: f64| {
             let xs: Vec<f64> = x.iter().zip(dx).map(|(x, d)| x + e * d).collect();
-            let us: Vec<f64> = road.value.iter().zip(road.slope).map(|(u, r)| u + e * r).collect();
+            let us: Vec<f64> = road
+                .value
+                .iter()
+                .zip(road.slope)
+                .map(|(u, r)| u + e * r)
+                .collect();
             let moved = Road {
                 value: &us,
                 slope: road.slope,

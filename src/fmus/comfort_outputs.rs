@@ -4,8 +4,8 @@
 
 use nalgebra::DVector;
 
-pub use crate::comfort::{ComfortSpec, Figure};
 use crate::comfort::{Channel, ComfortStepper, Statistics, WeightedSystem};
+pub use crate::comfort::{ComfortSpec, Figure};
 use crate::linear::{OutputRow, SecondOrderSystem, StateSpace};
 
 /// The quarter cars' comfort outputs (issue 10) from the generated `vr` module of any quarter
@@ -87,14 +87,23 @@ macro_rules! half_car_comfort {
         .figure($vr::COMFORT_PITCH_CREST_FACTOR, Figure::CrestFactor)
         .channel(front, None)
         .figure($vr::TIRE_FRONT_FORCE_RMS, Figure::Rms)
-        .figure($vr::TIRE_FRONT_FORCE_RMS_RATIO, Figure::RmsRatio(front_load))
+        .figure(
+            $vr::TIRE_FRONT_FORCE_RMS_RATIO,
+            Figure::RmsRatio(front_load),
+        )
         .figure($vr::TIRE_FRONT_LOAD_MIN, Figure::MinTotal(front_load))
-        .figure($vr::TIRE_FRONT_LIFT_OFF_MARGIN, Figure::LiftOffMargin(front_load))
+        .figure(
+            $vr::TIRE_FRONT_LIFT_OFF_MARGIN,
+            Figure::LiftOffMargin(front_load),
+        )
         .channel(rear, None)
         .figure($vr::TIRE_REAR_FORCE_RMS, Figure::Rms)
         .figure($vr::TIRE_REAR_FORCE_RMS_RATIO, Figure::RmsRatio(rear_load))
         .figure($vr::TIRE_REAR_LOAD_MIN, Figure::MinTotal(rear_load))
-        .figure($vr::TIRE_REAR_LIFT_OFF_MARGIN, Figure::LiftOffMargin(rear_load))
+        .figure(
+            $vr::TIRE_REAR_LIFT_OFF_MARGIN,
+            Figure::LiftOffMargin(rear_load),
+        )
     }};
 }
 
@@ -114,7 +123,10 @@ macro_rules! roll_comfort {
         .figure($vr::COMFORT_PASSENGER_LATERAL_A_W_RMS, Figure::Rms)
         .figure($vr::COMFORT_PASSENGER_LATERAL_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_PASSENGER_LATERAL_VDV, Figure::Vdv)
-        .figure($vr::COMFORT_PASSENGER_LATERAL_CREST_FACTOR, Figure::CrestFactor)
+        .figure(
+            $vr::COMFORT_PASSENGER_LATERAL_CREST_FACTOR,
+            Figure::CrestFactor,
+        )
         .channel($vertical, Some(Weighting::Wf))
         .figure($vr::COMFORT_PASSENGER_VERTICAL_A_WF, Figure::Signal)
         .figure($vr::COMFORT_PASSENGER_VERTICAL_MSDV, Figure::Msdv)

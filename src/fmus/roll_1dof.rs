@@ -125,8 +125,14 @@ impl OdeBinding for Roll1DofFmu {
             .output(vr::BODY_ROLL, M(RollOutput::Roll))
             .output(vr::BODY_ROLL_RATE, M(RollOutput::RollRate))
             .output(vr::BODY_ROLL_ACCELERATION, M(RollOutput::RollAcceleration))
-            .output(vr::SUSPENSION_FRONT_MOMENT, M(RollOutput::SuspensionMoment(0)))
-            .output(vr::SUSPENSION_REAR_MOMENT, M(RollOutput::SuspensionMoment(1)))
+            .output(
+                vr::SUSPENSION_FRONT_MOMENT,
+                M(RollOutput::SuspensionMoment(0)),
+            )
+            .output(
+                vr::SUSPENSION_REAR_MOMENT,
+                M(RollOutput::SuspensionMoment(1)),
+            )
             .output(
                 vr::PASSENGER_LATERAL_ACCELERATION,
                 M(RollOutput::PassengerLateral),
