@@ -281,3 +281,27 @@ def test_integrated_statistics_step_size_independent(model):
         tracked = name.endswith(("mtvv", "crest_factor"))
         tolerance = 1e-5 if tracked else 1e-6
         assert b == pytest.approx(a, rel=tolerance, abs=1e-12), name
+
+
+# Roll3DOF with both unsprung roll inertias positive: the exact linear path (Eq. 26.127).
+LINEAR_ROLL = {"front.unsprung_roll_inertia": 40.0, "rear.unsprung_roll_inertia": 35.0}
+EXACT = [(m, {}) for m in model_identifiers() if m not in INTEGRATED] + [("Roll3DOF", LINEAR_ROLL)]
+
+
+@pytest.mark.parametrize("model,parameters", EXACT, ids=[m for m, p in EXACT[:-1]] + ["Roll3DOF-linear"])
+def test_exact_statistics_step_size_independent(model, parameters):
+    """The linear models: every comfort output at t = 1 s for steps 1e-4, 1e-3 and 1e-2 s on the
+    road linear between 1e-2 s knots (front and rear alike) agree to 1e-9 relative (issue 10):
+    exact over each step up to round-off (10 000 steps) and the located maxima (Newton)."""
+    results = []
+    for dt in [1e-4, 1e-3, 1e-2]:
+        slave = started(model, parameters=parameters)
+        try:
+            names = comfort_outputs(slave)
+            values, _ = drive(slave, model, dt, 0, round(1.0 / dt), names)
+            results.append(values)
+        finally:
+            slave.close()
+    for other in results[1:]:
+        for name, a, b in zip(names, results[0], other):
+            assert b == pytest.approx(a, rel=1e-9, abs=1e-12), name

@@ -94,7 +94,9 @@ CASES = {
 
 
 def parameters(slave, overrides):
-    p = {v.name: float(v.start) for v in slave.md.modelVariables if v.causality == "parameter"}
+    # Numeric parameters only (comfort.enabled is a Boolean).
+    p = {v.name: float(v.start) for v in slave.md.modelVariables
+         if v.causality == "parameter" and v.type in ("Real", "Integer")}
     p.update(overrides)
     return p
 
