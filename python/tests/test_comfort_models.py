@@ -305,3 +305,29 @@ def test_exact_statistics_step_size_independent(model, parameters):
     for other in results[1:]:
         for name, a, b in zip(names, results[0], other):
             assert b == pytest.approx(a, rel=1e-9, abs=1e-12), name
+
+
+@pytest.mark.parametrize("model", ["QuarterCar3DOF", "HalfCarPitch4DOF", "Roll1DOF", "Roll3DOF"])
+def test_reset_clears_the_accumulators(model):
+    """fmi2Reset after a run, then the same initialization and road: the comfort outputs equal
+    those of a fresh instance bit for bit (filters and accumulators start over)."""
+    dt, steps = 1e-3, 200
+    fresh = started(model)
+    try:
+        names = comfort_outputs(fresh)
+        expected, _ = drive(fresh, model, dt, 0, steps, names)
+    finally:
+        fresh.close()
+    slave = started(model, name="reused")
+    try:
+        drive(slave, model, dt, 0, 150, names)
+        slave.fmu.reset()
+        slave.fmu.setupExperiment(startTime=0.0)
+        slave.fmu.setBoolean([slave.vr["comfort.enabled"]], [True])
+        slave.set(**(OFF_PLANE if model.startswith("Roll") else {}))
+        slave.fmu.enterInitializationMode()
+        slave.fmu.exitInitializationMode()
+        again, _ = drive(slave, model, dt, 0, steps, names)
+    finally:
+        slave.close()
+    assert np.array_equal(again, expected)
