@@ -28,12 +28,12 @@
 //! Disabled ([`ComfortSpec::enabled`] false): the model alone, every figure 0.
 
 use super::figure::{ComfortSpec, Figure};
-use super::statistics::{ChannelStatistics, RUNNING_TIME};
+use super::statistics::{ChannelStatistics, FIELDS, RUNNING_TIME};
 use super::weighting::{Filter, Weighting};
 use crate::integrate::{OdeModel, Road};
 
 /// Accumulators per channel (the order of [`ChannelStatistics`]).
-const ACCUMULATORS: usize = 7;
+const ACCUMULATORS: usize = FIELDS;
 /// Time step \[s\] of the central difference of an unweighted output along the flow when the
 /// model gives no exact derivative (as the ODE slave's, relative error ~ (e ω)² / 6).
 const FLOW_STEP: f64 = 1e-6;

@@ -36,7 +36,8 @@ impl Default for ChannelStatistics {
     }
 }
 
-const FIELDS: usize = 7;
+/// Accumulators per channel (the length of a `to_array`).
+pub(crate) const FIELDS: usize = 7;
 
 impl ChannelStatistics {
     fn to_array(self) -> [f64; FIELDS] {
