@@ -142,8 +142,8 @@ def static_loads(model, p):
     return {"tire.front": front * g, "tire.rear": rear * g}
 
 
-LOADED = [m for m in ["QuarterCar1DOF", "QuarterCar2DOF", "QuarterCar3DOF", "QuarterCarAbsorber",
-                      "QuarterCarTire", "HalfCarPitch2DOF", "HalfCarPitch4DOF"]]
+LOADED = ["QuarterCar1DOF", "QuarterCar2DOF", "QuarterCar3DOF", "QuarterCarAbsorber",
+          "QuarterCarTire", "HalfCarPitch2DOF", "HalfCarPitch4DOF"]
 
 
 @pytest.mark.parametrize("model", LOADED)
