@@ -53,6 +53,9 @@
     <ScalarVariable name="comfort.enabled" valueReference="50" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*, tire.force_rms, suspension.travel_*; issue 10) exactly over each step, with the ISO 2631-1 W_k filter appended to the state. Off: the bare exact step, those outputs 0">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static tire load (m_s + m_u) g">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.body.a_w" valueReference="60" causality="output" variability="continuous" initial="calculated" description="a_w: body.a weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the body; 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
@@ -92,6 +95,51 @@
     <ScalarVariable name="damping_to_optimum_ratio" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c / c_opt (Eq. 26.12)">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="damper.kind" valueReference="200" causality="parameter" variability="fixed" description="Shock-absorber characteristic (section 26.7.1; issue 11): 0 linear (damping_coefficient, the exact linear step), 1 bilinear Eq. 26.131 with damper.asymmetry, 2 the nonlinear second absorber of Fig. 26.41 (Eq. 26.130: damping_coefficient, damper.sqrt_force, damper.linear_deviation, damper.blow_off_velocity), 3 the measured table damper.table. Any value but 0, and any other nonlinear element, integrates with event location at the tolerance of fmi2SetupExperiment (an Integer, not an Enumeration: libcosim ignores Enumeration variables)">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.asymmetry" valueReference="201" causality="parameter" variability="fixed" description="mu: asymmetry of the bilinear damper, Eq. 26.131 (errata for Eq. 26.153: stiffer in rebound): c (1 - mu) in jounce, c (1 + mu) in rebound; jounce at 80 % of rebound is mu = 1/9; Fig. 26.41a: 0.3846, Example 26.13: 0.65">
+      <Real unit="1" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.sqrt_force" valueReference="202" causality="parameter" variability="fixed" description="a: square-root term of the Fig. 26.41 second absorber, a sqrt(|v| / (1 m/s)) in rebound (Eq. 26.130: f_o + f_e = 2 a sqrt|v| in rebound; Fig. 26.41: 268.6 N)">
+      <Real unit="N" min="0" max="1e6" start="268.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.linear_deviation" valueReference="203" causality="parameter" variability="fixed" description="b: linear deviation of the Fig. 26.41 second absorber: the jounce slope is damping_coefficient - 2 b (Eq. 26.130; Fig. 26.41: 350 Ns/m with c = 1000 Ns/m)">
+      <Real unit="N.s/m" min="0" max="1e7" start="350"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.blow_off_velocity" valueReference="204" causality="parameter" variability="fixed" description="v_b: below it the square-root term of the Fig. 26.41 absorber is the chord a |v| / sqrt(v_b (1 m/s)) (bleed orifice before the valve opens; continuous at v_b); 0: the chapter's pure square root">
+      <Real unit="m/s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.table" valueReference="205" causality="parameter" variability="fixed" description="Measured damper characteristic (damper.kind = 3): CSV of velocity [m/s] (positive in jounce) and force [N] (positive in compression) at the damper, a file in the FMU's resources/ or an absolute path; velocities increasing, forces not decreasing, force 0 at rest; linear interpolation (continuous F), checked at fmi2ExitInitializationMode (errors name the file and line)">
+      <String start="example_damper.csv"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.force" valueReference="206" causality="parameter" variability="fixed" description="F_f: dry (Coulomb) friction of the suspension at the wheel, Example 26.13 (60 N): sticks while the spring, damper and stops need less than F_f, slips otherwise; 0: none">
+      <Real unit="N" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.clearance" valueReference="207" causality="parameter" variability="fixed" description="Jounce travel (suspension.deflection) at which the bump stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.stiffness" valueReference="208" causality="parameter" variability="fixed" description="k_b: progressive bump stop, force k_b e^2 beyond the clearance e (no jump of stiffness at contact); 0: no bump stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.clearance" valueReference="209" causality="parameter" variability="fixed" description="Rebound travel (-suspension.deflection) at which the rebound stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.stiffness" valueReference="210" causality="parameter" variability="fixed" description="k_r: progressive rebound stop, force k_r e^2 beyond the clearance e; 0: no rebound stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stop_force" valueReference="220" causality="output" variability="continuous" initial="calculated" description="Force of the bump (positive) and rebound (negative) stops at the wheel; 0 in the linear variant">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.friction_force" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Dry friction force at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking; 0 in the linear variant">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.dissipated_energy" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear damper, the dry friction and the tire damping (integrated with the state); 0 in the linear variant">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -112,6 +160,10 @@
       <Unknown name="suspension.travel_accumulated" dependencies=""/>
       <Unknown name="suspension.travel_max_jounce" dependencies=""/>
       <Unknown name="suspension.travel_max_rebound" dependencies=""/>
+      <Unknown name="suspension.stop_force" dependencies="road.h"/>
+      <Unknown name="suspension.friction_force" dependencies="road.h road.h_dot"/>
+      <Unknown name="friction.sticking" dependencies=""/>
+      <Unknown name="suspension.dissipated_energy" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,7 @@
   <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
   <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>
   <Unit name="N/m"><BaseUnit kg="1" s="-2"/><DisplayUnit name="kN/m" factor="0.001"/></Unit>
+  <Unit name="N/m2"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
   <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/><DisplayUnit name="kN.s/m" factor="0.001"/></Unit>
   <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
   <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/><DisplayUnit name="kN.m/rad" factor="0.001"/></Unit>
@@ -20,6 +21,7 @@
   <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
   <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
   <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+  <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
   <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
   <Unit name="1/m"><BaseUnit m="-1"/></Unit>
   <Unit name="1"><BaseUnit/></Unit>

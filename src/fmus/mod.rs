@@ -15,6 +15,7 @@ pub mod half_car_pitch_4dof;
 pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
 pub mod quarter_car_3dof;
+pub mod quarter_car_nonlinear;
 pub mod quarter_car_absorber;
 pub mod quarter_car_tire;
 pub mod road_profile;
@@ -25,8 +26,16 @@ pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 use ode_slave::OdeSlave;
 
 // The slave types exported by the cdylib crates in `fmus/`.
-pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
-pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
+pub type QuarterCar1DOF = either_slave::EitherSlave<
+    LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>,
+    OdeSlave<quarter_car_nonlinear::one_dof::QuarterCar1DofNonlinear>,
+    quarter_car_nonlinear::one_dof::AllLinear,
+>;
+pub type QuarterCar2DOF = either_slave::EitherSlave<
+    LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>,
+    OdeSlave<quarter_car_nonlinear::two_dof::QuarterCar2DofNonlinear>,
+    quarter_car_nonlinear::two_dof::AllLinear,
+>;
 pub type HalfCarPitch2DOF = LinearSlave<half_car_pitch_2dof::HalfCarPitch2DofFmu>;
 pub type HalfCarPitch4DOF = LinearSlave<half_car_pitch_4dof::HalfCarPitch4DofFmu>;
 pub type QuarterCar3DOF = LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>;

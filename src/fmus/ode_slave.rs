@@ -10,6 +10,9 @@
 //!   and ends every step exactly on the communication point: the result depends on the
 //!   communication step only within the tolerance. Both are part of the FMU state, so a
 //!   restored state continues bit for bit.
+//! - Hybrid models (`OdeModel::switches` > 0: switching dampers, friction, stops, lift-off) are
+//!   integrated with event location (`crate::integrate::events`); their mode is part of the
+//!   state, so it is saved and restored with it. Smooth models take the plain path unchanged.
 //! - Integration failure (step-size underflow, non-finite derivatives) returns Err, which the
 //!   FMI layer reports as fmi2Discard.
 //! - Road jumps: a master that connects only the road value makes it jump at communication
@@ -30,7 +33,7 @@ use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, Slave, Values};
-use crate::integrate::{Dopri5, Tolerances};
+use crate::integrate::{integrate_hybrid, Dopri5, Tolerances};
 pub use crate::integrate::{OdeModel, Road};
 
 /// Relative tolerance when the master sets none.
@@ -266,11 +269,18 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         };
         self.x_before.copy_from_slice(&self.x);
         let memory = self.solver.memory();
-        let result = self.solver.integrate(f, t0, t0 + dt, &mut self.x);
+        let result = if model.switches() > 0 {
+            let road = Road { value: u0, slope: r };
+            integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
+        } else {
+            self.solver
+                .integrate(f, t0, t0 + dt, &mut self.x)
+                .map_err(|e| e.to_string())
+        };
         let finite = self.x.iter().all(|v| v.is_finite());
-        if let Err(e) = result
-            .map_err(|e| e.to_string())
-            .and_then(|()| match finite {
+        if let Err(e) = result.and_then(|()| match finite {
                 true => Ok(()),
                 false => Err("the state is no longer finite".to_string()),
             })

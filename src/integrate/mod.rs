@@ -10,11 +10,13 @@
 
 mod control;
 mod dopri5;
+pub mod events;
 mod model;
 mod tableau;
 
 pub use control::Tolerances;
 pub use dopri5::{DenseOutput, Dopri5, IntegrationError, Stats, Verdict};
+pub use events::{integrate_hybrid, HybridError};
 pub use model::{OdeModel, Road};
 
 #[cfg(test)]

@@ -9,6 +9,10 @@ pub struct Road<'a> {
 
 /// A model x' = f(t, x, u, u') with outputs y = g(t, x, u, u'); t is the time since
 /// initialization.
+///
+/// A model with switching (a hybrid model, [`crate::integrate::events`]) keeps its discrete
+/// mode in state components whose derivative is 0 (the integrator leaves them bit for bit
+/// unchanged) and declares `switches() > 0` switching functions; the default is a smooth model.
 pub trait OdeModel: 'static {
     /// Names an output (an enum, usually).
     type Output: Copy + 'static;
@@ -29,4 +33,18 @@ pub trait OdeModel: 'static {
     ) -> Option<f64> {
         None
     }
+    /// Number of switching functions (0: a smooth model, integrated without event location).
+    fn switches(&self) -> usize {
+        0
+    }
+    /// g_i(t, x) for the mode stored in x: positive while that mode holds; the mode ends where
+    /// one reaches 0 from above.
+    fn switching(&self, _t: f64, _x: &[f64], _road: &Road, _g: &mut [f64]) {}
+    /// Switching function `i` reached 0 at (t, x): store the next mode in x (and project the
+    /// state onto the new mode's constraint, if it has one).
+    fn switch(&self, _i: usize, _t: f64, _x: &mut [f64], _road: &Road) {}
+    /// Makes the mode stored in x consistent with (t, x) and the road (at initialization, at a
+    /// restored state and at each communication point, where the road slope may jump); a mode
+    /// that still holds is kept.
+    fn make_consistent(&self, _t: f64, _x: &mut [f64], _road: &Road) {}
 }

@@ -3,4 +3,5 @@
 pub mod checks;
 pub mod half_car;
 pub mod quarter_car;
+pub mod nonlinear;
 pub mod roll;
