@@ -316,8 +316,8 @@ impl OdeModel for NonlinearQuarterCar {
     }
 
     fn nominal(&self) -> Vec<f64> {
-        // 10 cm, 1 m/s, 1 kJ, 1 s, and the mode (never in error).
-        vec![0.1, 1.0, 0.1, 1.0, 1e3, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+        // 10 cm, 1 m/s, 1 J, 1 s, and the mode (never in error).
+        vec![0.1, 1.0, 0.1, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
     }
 
     fn derivatives(&self, _t: f64, x: &[f64], road: &Road, dx: &mut [f64]) {
