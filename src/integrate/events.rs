@@ -18,9 +18,10 @@
 //!   stage (the step size is kept).
 //!
 //! A mode that switches more than [`MAX_EVENTS`] times in one call is an error (chattering or
-//! a Zeno sequence), never a silent answer.
+//! a Zeno sequence), and so are more than `MAX_STEPS` accepted steps in one call over all its
+//! events (the step budget of a plain integration): never a silent answer.
 
-use super::dopri5::{DenseOutput, Dopri5, IntegrationError, Verdict};
+use super::dopri5::{DenseOutput, Dopri5, IntegrationError, Verdict, MAX_STEPS};
 use super::model::{OdeModel, Road};
 
 /// Samples of the switching functions per accepted step.
@@ -192,7 +193,11 @@ pub fn integrate_hybrid<M: OdeModel>(
         g_before: vec![0.0; model.switches()],
     };
     let (mut t, mut events) = (t0, 0);
+    let budget = solver.stats.accepted + MAX_STEPS;
     while t < t1 {
+        if solver.stats.accepted > budget {
+            return Err(IntegrationError::TooManySteps { t }.into());
+        }
         let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
             line.at(tau, &mut u);
             let road = Road {

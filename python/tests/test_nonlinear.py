@@ -1,0 +1,226 @@
+"""Nonlinear suspensions of issue 11 (section 26.7) through the packaged FMUs (fmpy), against
+independent scipy integrations with event location:
+- Example 26.2's bump with a symmetric and an asymmetric damper (jounce 80 % of rebound);
+- the unilateral tire: lift-off, flight with zero tire force, landing;
+- every nonlinear parameter at its default: the linear model, bit for bit;
+- damper tables refused at initialization with the file and line; fmi2Discard with the time
+  left at the last successful one when the step budget cannot meet the tolerance."""
+import ctypes
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from conftest import RecordingSlave, Slave
+
+H0, LENGTH, SPEED, T1 = 0.1, 0.3, 30.0, 0.05  # Example 26.2
+DT = 1e-3
+TOL = 1e-10
+M, K = 250.0, 25e3  # Example 26.1
+MU_80 = 1.0 / 9.0  # (1 - mu) / (1 + mu) = 0.8
+
+
+def bump_knots(t_end, h0=H0, length=LENGTH, speed=SPEED):
+    """Road heights at the communication points: the master's piecewise-linear road."""
+    t = np.arange(int(round(t_end / DT)) + 1) * DT
+    x = speed * (t - T1)
+    h = np.where((x >= 0) & (x < length), h0 * np.sin(np.pi * np.clip(x, 0, length) / length), 0.0)
+    return t, h
+
+
+def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
+    s = Slave(model)
+    s.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
+    kind = parameters.pop("damper.kind", None)
+    if kind is not None:
+        s.fmu.setInteger([s.vr["damper.kind"]], [kind])
+    s.set_named(parameters)
+    for name, value in (booleans or {}).items():
+        s.fmu.setBoolean([s.vr[name]], [value])
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    out = [s.get(*outputs)]
+    for i in range(len(t) - 1):
+        s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
+        s.step(DT)
+        out.append(s.get(*outputs))
+    s.close()
+    return np.array(out)
+
+
+def scipy_1dof(t, h, c_jounce, c_rebound):
+    """Eq. 26.132 with the bilinear damper of Eq. 26.131 on the same piecewise-linear road:
+    one solve_ivp per road piece, restarted at every zero of the deflection rate."""
+    y = np.zeros(2)
+    out = [y.copy()]
+    side = 1.0
+    for i in range(len(t) - 1):
+        slope = (h[i + 1] - h[i]) / DT
+        road = lambda tau: h[i] + slope * (tau - t[i])  # noqa: E731
+        a, b = t[i], t[i + 1]
+        rate = slope - y[1]
+        if rate != 0.0:
+            side = np.sign(rate)
+        while a < b:
+            c = c_jounce if side > 0 else c_rebound
+
+            def rhs(tau, y):
+                return [y[1], (K * (road(tau) - y[0]) + c * (slope - y[1])) / M]
+
+            def crossing(tau, y):
+                return side * (slope - y[1])
+
+            crossing.terminal, crossing.direction = True, -1
+            sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-15,
+                            events=crossing)
+            y = sol.y[:, -1]
+            if sol.status == 1:
+                side = -side
+                a = sol.t[-1]
+                if b - a < 1e-14:
+                    break
+            else:
+                a = b
+        out.append(y.copy())
+    return np.array(out)
+
+
+def test_example_26_2_asymmetric_damper_against_scipy():
+    """The asymmetric damper (rebound 2150 Ns/m, jounce 80 % of it) and the symmetric one on
+    the Example 26.2 bump: the FMU at tolerance 1e-10 agrees with scipy (DOP853 at 1e-12 with
+    the kinks located) to 1e-8 m (1e-7 of the bump height), and the symmetric damper filters
+    the bump better, as the chapter says (Fig. 26.11a)."""
+    t, h = bump_knots(1.0)
+    peaks = {}
+    for mu in (0.0, MU_80):
+        c = 2150.0 / (1.0 + mu)
+        fmu = run_fmu("QuarterCar1DOF", {"damping_coefficient": c, "damper.asymmetry": mu,
+                                         "damper.kind": 1}, t, h, ["body.z", "body.v"])
+        ref = scipy_1dof(t, h, c * (1 - mu), c * (1 + mu))
+        err = np.max(np.abs(fmu[:, 0] - ref[:, 0]))
+        assert err < 1e-8, f"mu {mu}: {err}"
+        peaks[mu] = np.max(np.abs(fmu[:, 0]))
+    assert 0.005 < peaks[0.0] < 0.007, peaks  # "maximum displacement of 6 mm"
+    assert peaks[MU_80] > peaks[0.0], peaks
+
+
+def test_symmetric_nonlinear_path_equals_the_linear_model():
+    """damper.kind = 1 with mu = 0 integrates the linear model on the event-locating path: it
+    agrees with the exact linear step to the tolerance."""
+    t, h = bump_knots(1.0)
+    names = ["body.z", "body.v", "wheel.z", "tire.force"]
+    linear = run_fmu("QuarterCar2DOF", {}, t, h, names)
+    nonlinear = run_fmu("QuarterCar2DOF", {"damper.kind": 1}, t, h, names)
+    scale = np.max(np.abs(linear), axis=0)
+    assert np.all(np.abs(linear - nonlinear) <= 1e-7 * scale), np.max(np.abs(linear - nonlinear), axis=0)
+
+
+def test_defaults_off_is_the_linear_model_bit_for_bit():
+    """With every nonlinear parameter at its default the FMU steps exactly, as before issue 11:
+    same outputs, bit for bit, as the exact linear solution computed here from the chapter's
+    matrices would not be; so compare two instances, one of which sets every nonlinear
+    parameter explicitly to its default value, over a random-ish road from non-zero starts."""
+    rng = np.random.default_rng(11)
+    t = np.arange(801) * DT
+    h = np.cumsum(rng.normal(0, 2e-4, len(t)))
+    names = ["body.z", "body.v", "body.a", "wheel.z", "suspension.damper_force", "tire.force"]
+    starts = {"body.z": 0.01, "body.v": -0.1, "wheel.z": -0.004, "wheel.v": 0.3}
+    plain = run_fmu("QuarterCar2DOF", dict(starts), t, h, names)
+    explicit = run_fmu("QuarterCar2DOF", {**starts, "damper.kind": 0, "friction.force": 0.0,
+                                          "bump_stop.stiffness": 0.0, "rebound_stop.stiffness": 0.0,
+                                          "damper.asymmetry": 0.3},
+                       t, h, names, booleans={"tire.unilateral": False})
+    assert np.array_equal(plain, explicit)
+    # The nonlinear outputs report the linear variant's zeros.
+    s = Slave("QuarterCar2DOF").initialize()
+    assert s.get("suspension.stop_force", "suspension.friction_force", "tire.contact") == [0.0, 0.0, 0.0]
+    s.close()
+
+
+def test_lift_off_and_landing():
+    """A weak damper (300 Ns/m) on a 10 cm, 0.6 m bump at 20 m/s: the wheel leaves the road
+    (tire.contact 0, total tire force exactly 0), lands again, and no total tire force is
+    negative at any communication point; the time without contact adds up the flight."""
+    t, h = bump_knots(1.0, h0=0.1, length=0.6, speed=20.0)
+    names = ["tire.total_force", "tire.contact", "tire.time_without_contact", "tire.force"]
+    out = run_fmu("QuarterCar2DOF", {"damping_coefficient": 300.0}, t, h, names,
+                  booleans={"tire.unilateral": True})
+    total, contact, flight = out[:, 0], out[:, 1], out[:, 2]
+    assert np.all(total >= 0.0)
+    air = contact == 0.0
+    assert air.sum() > 10
+    assert np.all(total[air] == 0.0)
+    assert np.allclose(out[air, 3], -(250.0 + 25.0) * 9.81, rtol=1e-12)
+    assert contact[-1] == 1.0
+    assert abs(flight[-1] - air.sum() * DT) < 2 * DT
+
+
+@pytest.mark.parametrize("case", ["missing", "non-monotone", "malformed"])
+def test_bad_damper_table_is_refused_at_initialization(tmp_path, case):
+    """fmi2ExitInitializationMode fails and the message names the file and the line."""
+    path = tmp_path / "damper.csv"
+    if case == "missing":
+        path = tmp_path / "no_such_damper.csv"
+        expected = [str(path)]
+    elif case == "non-monotone":
+        path.write_text("velocity,force\n-1,-900\n0,0\n1,700\n0.5,800\n")
+        expected = [str(path), ":5:", "velocities must increase"]
+    else:
+        path.write_text("velocity,force\n-1,-900\n0,zero\n")
+        expected = [str(path), ":3:", "'zero' is not a number"]
+    s = RecordingSlave("QuarterCar1DOF")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["damper.kind"]], [3])
+    s.fmu.setString([s.vr["damper.table"]], [str(path)])
+    s.fmu.enterInitializationMode()
+    with pytest.raises(Exception):
+        s.fmu.exitInitializationMode()
+    errors = " ".join(s.log.errors())
+    for text in expected:
+        assert text in errors, errors
+    s.fmu.freeInstance()
+
+
+def test_shipped_damper_table_runs():
+    """damper.kind = 3 with the default damper.table, the example in the FMU's resources."""
+    t, h = bump_knots(0.5)
+    out = run_fmu("QuarterCar2DOF", {"damper.kind": 3}, t, h, ["body.z", "suspension.damper_force"])
+    assert np.all(np.isfinite(out)) and np.max(np.abs(out[:, 1])) > 100.0
+
+
+def test_comfort_with_nonlinearity_is_refused():
+    s = RecordingSlave("QuarterCar2DOF")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["damper.kind"]], [1])
+    s.fmu.setBoolean([s.vr["comfort.enabled"]], [True])
+    s.fmu.enterInitializationMode()
+    with pytest.raises(Exception):
+        s.fmu.exitInitializationMode()
+    errors = " ".join(s.log.errors())
+    assert "comfort.enabled" in errors and "damper.kind" in errors, errors
+    s.fmu.freeInstance()
+
+
+def test_step_budget_exhausted_is_a_discard_at_the_last_successful_time():
+    """An undamped switching oscillator at tolerance 1e-12 over a 5000 s step needs more steps
+    than one doStep may take: fmi2Discard with a message, fmi2LastSuccessfulTime and the
+    outputs unchanged, and a normal step afterwards works."""
+    s = RecordingSlave("QuarterCar1DOF")
+    s.fmu.setupExperiment(tolerance=1e-12, startTime=0.0)
+    s.fmu.setInteger([s.vr["damper.kind"]], [1])
+    s.set(**{"damping_coefficient": 0.0, "body.z": 0.05})
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    s.step(0.1)
+    before = s.get("body.z", "body.v")
+    status = s.fmu.dll.fmi2DoStep(s.fmu.component, ctypes.c_double(0.1), ctypes.c_double(5000.0), 1)
+    assert status == 2, status  # fmi2Discard
+    assert any(st == 2 and "steps" in m for st, _, m in s.log.messages), s.log.messages
+    last = ctypes.c_double()
+    assert s.fmu.dll.fmi2GetRealStatus(s.fmu.component, 2, ctypes.byref(last)) == 0
+    assert last.value == 0.1
+    assert s.get("body.z", "body.v") == before
+    s.time = 0.1
+    s.step(0.01)
+    s.fmu.terminate()
+    s.fmu.freeInstance()
