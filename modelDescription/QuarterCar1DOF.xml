@@ -134,7 +134,7 @@
     <ScalarVariable name="suspension.friction_force" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Dry friction force at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking; 0 in the linear variant">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0">
+    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0 (always 0 without friction.force)">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.dissipated_energy" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear damper, the dry friction and the tire damping (integrated with the state); 0 in the linear variant">

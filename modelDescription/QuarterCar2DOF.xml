@@ -172,19 +172,19 @@
     <ScalarVariable name="suspension.friction_force" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Dry friction force at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking; 0 in the linear variant">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0">
+    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0 (always 0 without friction.force)">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.dissipated_energy" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear damper, the dry friction and the tire damping (integrated with the state); 0 in the linear variant">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.total_force" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Total vertical tire load (m_s + m_u) g + tire.force while in contact, 0 in the air (tire.unilateral); (m_s + m_u) g + tire.force when the tire is bilateral">
+    <ScalarVariable name="tire.total_force" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Total vertical tire load (m_s + m_u) g + tire.force while in contact, 0 in the air, never negative (tire.unilateral); 0 when tire.unilateral is false">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.contact" valueReference="225" causality="output" variability="continuous" initial="calculated" description="1 while the tire touches the road, 0 in the air">
+    <ScalarVariable name="tire.airborne" valueReference="225" causality="output" variability="continuous" initial="calculated" description="1 while the wheel is in the air (tire.unilateral), 0 while the tire touches the road (always 0 with the bilateral tire)">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.time_without_contact" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Time spent in the air since the start">
+    <ScalarVariable name="tire.time_without_contact" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Time spent in the air since the start (tire.unilateral)">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -216,7 +216,7 @@
       <Unknown name="friction.sticking" dependencies=""/>
       <Unknown name="suspension.dissipated_energy" dependencies=""/>
       <Unknown name="tire.total_force" dependencies="road.h road.h_dot"/>
-      <Unknown name="tire.contact" dependencies=""/>
+      <Unknown name="tire.airborne" dependencies=""/>
       <Unknown name="tire.time_without_contact" dependencies=""/>
     </Outputs>
   </ModelStructure>

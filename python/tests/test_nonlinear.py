@@ -133,7 +133,8 @@ def test_defaults_off_is_the_linear_model_bit_for_bit():
     assert np.array_equal(plain, explicit)
     # The nonlinear outputs report the linear variant's zeros.
     s = Slave("QuarterCar2DOF").initialize()
-    assert s.get("suspension.stop_force", "suspension.friction_force", "tire.contact") == [0.0, 0.0, 0.0]
+    assert s.get("suspension.stop_force", "suspension.friction_force", "tire.airborne",
+                 "tire.total_force") == [0.0] * 4
     s.close()
 
 
@@ -142,16 +143,16 @@ def test_lift_off_and_landing():
     (tire.contact 0, total tire force exactly 0), lands again, and no total tire force is
     negative at any communication point; the time without contact adds up the flight."""
     t, h = bump_knots(1.0, h0=0.1, length=0.6, speed=20.0)
-    names = ["tire.total_force", "tire.contact", "tire.time_without_contact", "tire.force"]
+    names = ["tire.total_force", "tire.airborne", "tire.time_without_contact", "tire.force"]
     out = run_fmu("QuarterCar2DOF", {"damping_coefficient": 300.0}, t, h, names,
                   booleans={"tire.unilateral": True})
-    total, contact, flight = out[:, 0], out[:, 1], out[:, 2]
+    total, airborne, flight = out[:, 0], out[:, 1], out[:, 2]
     assert np.all(total >= 0.0)
-    air = contact == 0.0
+    air = airborne == 1.0
     assert air.sum() > 10
     assert np.all(total[air] == 0.0)
     assert np.allclose(out[air, 3], -(250.0 + 25.0) * 9.81, rtol=1e-12)
-    assert contact[-1] == 1.0
+    assert airborne[-1] == 0.0
     assert abs(flight[-1] - air.sum() * DT) < 2 * DT
 
 

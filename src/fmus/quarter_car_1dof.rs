@@ -50,6 +50,11 @@ impl LinearBinding for QuarterCar1DofFmu {
             .output(vr::SUSPENSION_SPRING_FORCE, car.spring_force())
             .output(vr::SUSPENSION_DAMPER_FORCE, car.damper_force())
             .output(vr::TIRE_FORCE, car.tire_force())
+            // The nonlinear elements' outputs (issue 11) are 0 with all of them off.
+            .output(vr::SUSPENSION_STOP_FORCE, Observation::zero(1, 1))
+            .output(vr::SUSPENSION_FRICTION_FORCE, Observation::zero(1, 1))
+            .output(vr::FRICTION_STICKING, Observation::zero(1, 1))
+            .output(vr::SUSPENSION_DISSIPATED_ENERGY, Observation::zero(1, 1))
             .calculated(vr::NATURAL_FREQUENCY_1, hz(car.natural_frequency()))
             .calculated(vr::DAMPING_RATIO, car.damping_ratio())
             .calculated(vr::OPTIMUM_DAMPING, car.optimum_damping())

@@ -308,7 +308,7 @@ pub mod two_dof {
                 .output(vr::FRICTION_STICKING, O::Sticking)
                 .output(vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED))
                 .output(vr::TIRE_TOTAL_FORCE, O::TireTotalForce)
-                .output(vr::TIRE_CONTACT, O::Contact)
+                .output(vr::TIRE_AIRBORNE, O::Airborne)
                 .output(vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE));
             setup = comfort_zeros(setup, &comfort_vrs());
             for (vr, value) in linear.calculated_values() {

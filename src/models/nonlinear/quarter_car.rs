@@ -95,9 +95,10 @@ pub enum Output {
     /// The dynamic tire force F_z (one DOF: the road load m z'').
     TireForce,
     TireDeflection,
-    /// W + F_z while in contact, 0 in the air.
+    /// W + F_z while in contact, 0 in the air; 0 with the bilateral tire.
     TireTotalForce,
-    Contact,
+    /// 1 in the air.
+    Airborne,
     Sticking,
     /// An output that is 0 (comfort statistics, refused with nonlinearities).
     Zero,
@@ -355,10 +356,11 @@ impl OdeModel for NonlinearQuarterCar {
                 Some(_) => self.tire_force(&k, x),
             },
             Output::TireDeflection => k.tire_d,
-            Output::TireTotalForce => self
-                .wheel
-                .map_or(0.0, |w| w.tire.static_load + self.tire_force(&k, x)),
-            Output::Contact => bit(flag(x[CONTACT])),
+            Output::TireTotalForce => match self.wheel {
+                Some(w) if w.unilateral => w.tire.static_load + self.tire_force(&k, x),
+                _ => 0.0,
+            },
+            Output::Airborne => 1.0 - bit(flag(x[CONTACT])),
             Output::Sticking => bit(flag(x[STICK])),
             Output::Zero => 0.0,
         }
