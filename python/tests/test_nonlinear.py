@@ -73,6 +73,8 @@ def scipy_1dof(t, h, c_jounce, c_rebound):
             crossing.terminal, crossing.direction = True, -1
             sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-15,
                             events=crossing)
+            if sol.status == 1 and sol.t[-1] - a < 1e-12:  # at rest on the kink: no event
+                sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-15)
             y = sol.y[:, -1]
             if sol.status == 1:
                 side = -side
@@ -205,7 +207,7 @@ def test_comfort_with_nonlinearity_is_refused():
 def test_step_budget_exhausted_is_a_discard_at_the_last_successful_time():
     """An undamped switching oscillator at tolerance 1e-12 over a 5000 s step needs more steps
     than one doStep may take: fmi2Discard with a message, fmi2LastSuccessfulTime and the
-    outputs unchanged, and a normal step afterwards works."""
+    outputs unchanged (FMI 2.0 4.2.3: then the master may only terminate or restore a state)."""
     s = RecordingSlave("QuarterCar1DOF")
     s.fmu.setupExperiment(tolerance=1e-12, startTime=0.0)
     s.fmu.setInteger([s.vr["damper.kind"]], [1])
@@ -221,7 +223,122 @@ def test_step_budget_exhausted_is_a_discard_at_the_last_successful_time():
     assert s.fmu.dll.fmi2GetRealStatus(s.fmu.component, 2, ctypes.byref(last)) == 0
     assert last.value == 0.1
     assert s.get("body.z", "body.v") == before
-    s.time = 0.1
-    s.step(0.01)
     s.fmu.terminate()
     s.fmu.freeInstance()
+
+
+# Example 26.13: m_s = 240 kg, m_u = 25 kg, K = 20.8 kN/m, P = 125 kN/m, c = 1.8 kNs/m,
+# mu = 0.65, f_o = 60 sgn(z') N.
+EX13 = {"sprung_mass": 240.0, "unsprung_mass": 25.0, "spring_stiffness": 20.8e3,
+        "tire_stiffness": 125e3, "damping_coefficient": 1800.0, "damper.asymmetry": 0.65,
+        "friction.force": 60.0}
+MS, MU, KS, P, C, MU_A, FF = 240.0, 25.0, 20.8e3, 125e3, 1800.0, 0.65, 60.0
+
+
+def harmonic(h0, f, periods):
+    t = np.arange(int(round(periods / f / DT)) + 1) * DT
+    return t, h0 * np.sin(2 * np.pi * f * t)
+
+
+def scipy_ex13(t, h):
+    """Eq. 26.152 with friction, written independently in z_s, z_u: bilinear damper and Coulomb
+    friction on v = z_u' - z_s' (positive in jounce), stick while the friction needed to move
+    as one body, m_s P (h - z_u) / (m_s + m_u) - K d, is within F_f. The road is the same
+    piecewise-linear one the FMU gets (np.interp), resolved with max_step = the piece length."""
+    road = lambda tau: np.interp(tau, t, h)  # noqa: E731
+    y = np.zeros(4)
+    mode = {"stick": False, "side": 1.0}
+
+    def needed(tau, y):
+        a = P * (road(tau) - y[2]) / (MS + MU)
+        return MS * a - KS * (y[2] - y[0])
+
+    def rhs(tau, y):
+        ft = P * (road(tau) - y[2])
+        if mode["stick"]:
+            a = ft / (MS + MU)
+            return [y[1], a, y[3], a]
+        d, v, s = y[2] - y[0], y[3] - y[1], mode["side"]
+        f = KS * d + C * v * (1 - MU_A * s) + FF * s
+        return [y[1], f / MS, y[3], (ft - f) / MU]
+
+    def event(tau, y):
+        if mode["stick"]:
+            return FF - abs(needed(tau, y))
+        return mode["side"] * (y[3] - y[1])
+
+    event.terminal, event.direction = True, -1
+    mode["stick"] = abs(needed(t[0], y)) <= FF  # at rest: stick if friction holds
+    a, out = t[0], []
+    while a < t[-1]:
+        sol = solve_ivp(rhs, (a, t[-1]), y, method="DOP853", rtol=1e-10, atol=1e-13,
+                        max_step=DT, events=event, dense_output=True)
+        inside = (t >= a) & (t <= sol.t[-1])
+        out.append((t[inside], sol.sol(t[inside])))
+        y, a = sol.y[:, -1].copy(), sol.t[-1]
+        if sol.status == 1:
+            if mode["stick"]:
+                mode["stick"], mode["side"] = False, np.sign(needed(a, y))
+            elif abs(needed(a, y)) <= FF:
+                mode["stick"] = True
+                y[1] = y[3] = (MS * y[1] + MU * y[3]) / (MS + MU)
+            else:
+                mode["side"] = -mode["side"]
+    z = np.zeros((len(t), 4))
+    for ti, yi in out:
+        z[np.searchsorted(t, ti)] = yi.T
+    return z
+
+
+def last_period(t, z, f):
+    keep = t >= t[-1] - 1.0 / f - 1e-9
+    return 0.5 * (z[keep].max() - z[keep].min()), 0.5 * (z[keep].max() + z[keep].min())
+
+
+@pytest.mark.parametrize("h0,f", [(0.1, 2.0), (0.1, 5.0), (0.01, 1.5)])
+def test_example_26_13_steady_state_against_scipy(h0, f):
+    """Harmonic road, 8 periods (the transient decays): the FMU (tolerance 1e-10) and the
+    independent scipy integration agree on the body and wheel motion to 1e-7 m. At 100 mm the
+    body amplitude is close to the linear model's (within 10 %, Fig. 26.42a) with the centre of
+    oscillation shifted down (the damper is stiffer in rebound: mean deflection in jounce), as
+    the chapter says; with friction 0 the first-harmonic shift z_20 = -2 c w z_21 mu / (pi K)
+    (Eq. 26.143 on z_2 of Eq. 26.151) predicts it within 10 %."""
+    t, h = harmonic(h0, f, 8)
+    names = ["body.z", "wheel.z", "friction.sticking"]
+    fmu = run_fmu("QuarterCar2DOF", {**EX13, "damper.kind": 1}, t, h, names)
+    ref = scipy_ex13(t, h)
+    for k, i in ((0, 0), (1, 2)):
+        err = np.max(np.abs(fmu[:, k] - ref[:, i]))
+        assert err < 1e-7, f"{names[k]}: {err}"
+    if h0 == 0.1:
+        linear = run_fmu("QuarterCar2DOF", {k: v for k, v in EX13.items()
+                                            if k not in ("damper.asymmetry", "friction.force")},
+                         t, h, names[:2])
+        amp, centre = last_period(t, fmu[:, 0], f)
+        amp_lin, centre_lin = last_period(t, linear[:, 0], f)
+        assert abs(amp / amp_lin - 1) < 0.1, (amp, amp_lin)
+        assert abs(centre_lin) < 1e-3 and centre < -1e-2, (centre, centre_lin)
+        # Eq. 26.143 on z_2 = z_s - z_u (Eq. 26.151): the first-harmonic centre shift, within
+        # 10 % (measured 4 % at 2 and 5 Hz; the 60 N of friction is not in the formula).
+        z21, z20 = last_period(t, fmu[:, 0] - fmu[:, 1], f)
+        predicted = -2 * C * 2 * np.pi * f * z21 * MU_A / (np.pi * KS)
+        assert abs(z20 / predicted - 1) < 0.1, (z20, predicted)
+
+
+def test_example_26_13_locks_at_low_frequency_with_10_mm():
+    """10 mm at 0.5 Hz: the inertia force of the body, m_s w^2 h_0 ~ 24 N, is of the order of
+    the 60 N of friction: the suspension is locked (friction.sticking 1) more than 95 % of the
+    time after the transient and its deflection moves by less than 1/100 of the linear
+    model's: the car rides on its tire alone (Fig. 26.42b, the low-frequency difference). The
+    body agrees with the independent scipy integration to 1e-7 m."""
+    t, h = harmonic(0.01, 0.5, 4)
+    out = run_fmu("QuarterCar2DOF", {**EX13, "damper.kind": 1}, t, h,
+                  ["friction.sticking", "suspension.deflection", "body.z", "wheel.z"])
+    linear = run_fmu("QuarterCar2DOF", {k: v for k, v in EX13.items()
+                                        if k not in ("damper.asymmetry", "friction.force")},
+                     t, h, ["suspension.deflection"])
+    late = t > 2.0
+    assert out[late, 0].mean() > 0.95
+    assert np.ptp(out[late, 1]) < 1e-2 * np.ptp(linear[late, 0])
+    ref = scipy_ex13(t, h)
+    assert np.max(np.abs(out[:, 2] - ref[:, 0])) < 1e-7
