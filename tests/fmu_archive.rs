@@ -193,7 +193,16 @@ fn check_variable_table(id: &str, xml: &str, html: &str) {
             typed.attribute("unit").unwrap_or(""),
             "{id}: unit of {name}"
         );
-        for (cell, attribute) in [(3, "min"), (4, "max"), (5, "start")] {
+        // A String's start is text (damper.table of the quarter cars, issue 11), which the
+        // table leaves empty or shows as it is.
+        let numbers: &[(usize, &str)] = if typed.has_tag_name("String") {
+            let text = typed.attribute("start").unwrap_or("");
+            assert!(cells[5].is_empty() || cells[5] == text, "{id}: {name}");
+            &[(3, "min"), (4, "max")]
+        } else {
+            &[(3, "min"), (4, "max"), (5, "start")]
+        };
+        for &(cell, attribute) in numbers {
             assert_eq!(
                 cell_number(&cells[cell]),
                 attribute_number(typed, attribute),

@@ -101,6 +101,8 @@ fn every_declared_variable_is_served_with_its_start_value() {
                     instance.get_boolean(&[v.vr], &mut out).unwrap();
                     out[0] as f64
                 }
+                // damper.table (issue 11): its start is read back in python/tests/test_nonlinear.py.
+                "String" => continue,
                 other => panic!("{model}: unexpected type {other}"),
             };
             assert!(value.is_finite(), "{model}.{}: {value}", v.name);
