@@ -64,14 +64,24 @@ fn simulate(
     rtol: f64,
 ) -> (Run, usize) {
     let (h0, s0) = road(0.0);
-    let mut x = car.initial_state(q, qdot, &Road { value: &[h0], slope: &[s0] });
+    let mut x = car.initial_state(
+        q,
+        qdot,
+        &Road {
+            value: &[h0],
+            slope: &[s0],
+        },
+    );
     let mut solver = Dopri5::new(Tolerances::scaled(rtol, &car.nominal()));
     let mut out = vec![(0.0, x.clone())];
     let mut events = 0;
     for i in 0..steps {
         let t = i as f64 * dt;
         let (h, s) = road(t);
-        let line = Road { value: &[h], slope: &[s] };
+        let line = Road {
+            value: &[h],
+            slope: &[s],
+        };
         events += integrate_hybrid(&mut solver, car, t, t + dt, &mut x, &line).unwrap();
         out.push((t + dt, x.clone()));
     }
@@ -114,7 +124,11 @@ fn bilinear_free_decay_alternates_two_linear_half_cycles() {
     let (mut t, mut z) = (0.0, 0.05);
     let mut predicted = Vec::new();
     for i in 0..6 {
-        let ci = if i % 2 == 0 { c * (1.0 - mu) } else { c * (1.0 + mu) };
+        let ci = if i % 2 == 0 {
+            c * (1.0 - mu)
+        } else {
+            c * (1.0 + mu)
+        };
         t += half(ci);
         z *= -ratio(ci);
         predicted.push((t, z));
@@ -124,7 +138,10 @@ fn bilinear_free_decay_alternates_two_linear_half_cycles() {
     for ((tp, zp), (tf, zf)) in predicted.iter().zip(&found) {
         // Sample spacing 1e-4 s limits the extremum time; the value is flat there.
         assert!((tp - tf).abs() < 1e-4, "time {tp} vs {tf}");
-        assert!((zp - zf).abs() < 1e-6 * 0.05 + 0.5 * wn * wn * zp.abs() * 1e-8, "z {zp} vs {zf}");
+        assert!(
+            (zp - zf).abs() < 1e-6 * 0.05 + 0.5 * wn * wn * zp.abs() * 1e-8,
+            "z {zp} vs {zf}"
+        );
     }
 }
 
@@ -151,7 +168,9 @@ fn coulomb_decay_sticks_at_the_closed_form_rest_point() {
     // One switch per half cycle into the next slip, the last one into stick.
     assert_eq!(events, halves, "{events} switches for {halves} half cycles");
     let stuck_from = run.iter().position(|(_, x)| x[STICK] == 1.0).unwrap();
-    assert!(run[stuck_from..].iter().all(|(_, x)| x[Z_S] == end[Z_S] && x[V_S] == 0.0));
+    assert!(run[stuck_from..]
+        .iter()
+        .all(|(_, x)| x[Z_S] == end[Z_S] && x[V_S] == 0.0));
 }
 
 /// Energy: with no road, the mechanical energy lost equals the energy the damper (bilinear),
@@ -159,23 +178,34 @@ fn coulomb_decay_sticks_at_the_closed_form_rest_point() {
 #[test]
 fn energy_balance_with_every_element() {
     let stops = Stops {
-        bump: Some(Stop { clearance: 0.02, stiffness: 5e7 }),
-        rebound: Some(Stop { clearance: 0.03, stiffness: 5e7 }),
+        bump: Some(Stop {
+            clearance: 0.02,
+            stiffness: 5e7,
+        }),
+        rebound: Some(Stop {
+            clearance: 0.03,
+            stiffness: 5e7,
+        }),
     };
     let mut car = two_dof(Damper::Bilinear { c: 1500.0, mu: 0.3 }, 80.0, stops, false);
     if let Some(w) = car.wheel.as_mut() {
         w.tire.damping = 200.0;
         w.beta = 0.3;
     }
-    let road = Road { value: &[0.0], slope: &[0.0] };
+    let road = Road {
+        value: &[0.0],
+        slope: &[0.0],
+    };
     for rtol in [1e-8, 1e-10] {
-        let (run, events) =
-            simulate(&car, [0.06, -0.01], [0.0, 0.5], &flat, 1e-3, 3000, rtol);
+        let (run, events) = simulate(&car, [0.06, -0.01], [0.0, 0.5], &flat, 1e-3, 3000, rtol);
         let e0 = car.mechanical_energy(&run[0].1, &road);
         assert!(events > 10, "{events}");
         for (t, x) in &run {
             let balance = e0 - car.mechanical_energy(x, &road) - x[DISSIPATED];
-            assert!(balance.abs() < 100.0 * rtol * e0, "rtol {rtol} t {t}: {balance} of {e0}");
+            assert!(
+                balance.abs() < 100.0 * rtol * e0,
+                "rtol {rtol} t {t}: {balance} of {e0}"
+            );
         }
     }
 }
@@ -224,9 +254,19 @@ fn lift_off_flight_and_landing() {
     assert!(events >= 2, "{events}");
     let total = |t: f64, x: &[f64]| {
         let (h, s) = road(t);
-        car.output(Output::TireTotalForce, t, x, &Road { value: &[h], slope: &[s] })
+        car.output(
+            Output::TireTotalForce,
+            t,
+            x,
+            &Road {
+                value: &[h],
+                slope: &[s],
+            },
+        )
     };
-    let airborne: Vec<usize> = (0..run.len()).filter(|&i| run[i].1[CONTACT] == 0.0).collect();
+    let airborne: Vec<usize> = (0..run.len())
+        .filter(|&i| run[i].1[CONTACT] == 0.0)
+        .collect();
     assert!(airborne.len() > 10, "{} samples in the air", airborne.len());
     for (t, x) in &run {
         let f = total(*t, x);
@@ -237,7 +277,10 @@ fn lift_off_flight_and_landing() {
     }
     assert_eq!(run.last().unwrap().1[CONTACT], 1.0, "lands again");
     let flight_time = run.last().unwrap().1[AIRBORNE];
-    assert!((flight_time - airborne.len() as f64 * dt).abs() < 2.0 * dt, "{flight_time}");
+    assert!(
+        (flight_time - airborne.len() as f64 * dt).abs() < 2.0 * dt,
+        "{flight_time}"
+    );
     let momentum = |x: &[f64]| 250.0 * x[V_S] + 25.0 * x[V_U];
     for w in airborne.windows(2).filter(|w| w[1] == w[0] + 1) {
         let (a, b) = (&run[w[0]].1, &run[w[1]].1);
@@ -258,7 +301,10 @@ fn lift_off_flight_and_landing() {
 #[test]
 fn convergence_in_tolerance_and_communication_step() {
     let stops = Stops {
-        bump: Some(Stop { clearance: 0.03, stiffness: 1e7 }),
+        bump: Some(Stop {
+            clearance: 0.03,
+            stiffness: 1e7,
+        }),
         rebound: None,
     };
     let car = two_dof(Damper::Bilinear { c: 1500.0, mu: 0.3 }, 50.0, stops, true);
@@ -290,10 +336,25 @@ fn convergence_in_tolerance_and_communication_step() {
 /// An impossible tolerance fails with an error instead of a silently wrong answer.
 #[test]
 fn impossible_tolerance_is_an_error() {
-    let car = two_dof(Damper::Bilinear { c: 1500.0, mu: 0.3 }, 50.0, Stops::default(), true);
-    let mut x = car.initial_state([0.05, 0.0], [0.0; 2], &Road { value: &[0.0], slope: &[0.0] });
+    let car = two_dof(
+        Damper::Bilinear { c: 1500.0, mu: 0.3 },
+        50.0,
+        Stops::default(),
+        true,
+    );
+    let mut x = car.initial_state(
+        [0.05, 0.0],
+        [0.0; 2],
+        &Road {
+            value: &[0.0],
+            slope: &[0.0],
+        },
+    );
     let mut solver = Dopri5::new(Tolerances::scaled(1e-300, &car.nominal()));
-    let line = Road { value: &[0.0], slope: &[0.0] };
+    let line = Road {
+        value: &[0.0],
+        slope: &[0.0],
+    };
     let r = integrate_hybrid(&mut solver, &car, 0.0, 1.0, &mut x, &line);
     assert!(r.is_err(), "{r:?}");
 }

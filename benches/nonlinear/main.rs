@@ -32,7 +32,9 @@ fn cost(fmu: &fmu::Fmu, parameters: &[(&str, f64)]) -> f64 {
         let (mut height, mut seed) = (0.0f64, 11u64);
         let start = Instant::now();
         for i in 0..CYCLES {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             let slope = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.4 - height * 2.0;
             // SAFETY: a live instance; arrays of the lengths given.
             unsafe {

@@ -270,7 +270,10 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         self.x_before.copy_from_slice(&self.x);
         let memory = self.solver.memory();
         let result = if model.switches() > 0 {
-            let road = Road { value: u0, slope: r };
+            let road = Road {
+                value: u0,
+                slope: r,
+            };
             integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
                 .map(|_| ())
                 .map_err(|e| e.to_string())
@@ -281,10 +284,9 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         };
         let finite = self.x.iter().all(|v| v.is_finite());
         if let Err(e) = result.and_then(|()| match finite {
-                true => Ok(()),
-                false => Err("the state is no longer finite".to_string()),
-            })
-        {
+            true => Ok(()),
+            false => Err("the state is no longer finite".to_string()),
+        }) {
             self.x.copy_from_slice(&self.x_before);
             self.solver.set_memory(memory);
             return Err(e);

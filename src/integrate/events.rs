@@ -38,7 +38,9 @@ const MAX_ROOT_ITERATIONS: usize = 200;
 pub enum HybridError {
     Integration(IntegrationError),
     /// More than [`MAX_EVENTS`] switches in one call, the last at `t`.
-    Chattering { t: f64 },
+    Chattering {
+        t: f64,
+    },
 }
 
 impl std::fmt::Display for HybridError {

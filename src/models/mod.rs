@@ -2,6 +2,6 @@
 
 pub mod checks;
 pub mod half_car;
-pub mod quarter_car;
 pub mod nonlinear;
+pub mod quarter_car;
 pub mod roll;

@@ -244,8 +244,8 @@ mod tests {
 
     #[test]
     fn table_interpolates_and_extrapolates() {
-        let t = DamperTable::parse("# v, F\nvelocity,force\n-1,-2000\n0,0\n0.5,400\n1,600\n")
-            .unwrap();
+        let t =
+            DamperTable::parse("# v, F\nvelocity,force\n-1,-2000\n0,0\n0.5,400\n1,600\n").unwrap();
         assert_eq!(t.force(0.25), 200.0);
         assert_eq!(t.force(-0.5), -1000.0);
         assert_eq!(t.force(2.0), 1000.0);

@@ -270,7 +270,11 @@ impl NonlinearQuarterCar {
     fn at_zero_velocity(&self, x: &mut [f64], road: &Road, side: f64) {
         x[STICK] = 0.0;
         let k = self.kinematics(x, road);
-        if self.suspension.friction.holds(self.required_friction(&k, x)) {
+        if self
+            .suspension
+            .friction
+            .holds(self.required_friction(&k, x))
+        {
             x[STICK] = 1.0;
             self.lock(x, road);
         } else {

@@ -97,7 +97,10 @@ mod tests {
             let eps = 1e-7;
             let grad = (stops.energy(d + eps) - stops.energy(d - eps)) / (2.0 * eps);
             let f = stops.force(d, d > 0.05, -d > 0.08);
-            assert!((f - grad).abs() < 1e-6 * f.abs().max(1.0), "d {d}: {f} {grad}");
+            assert!(
+                (f - grad).abs() < 1e-6 * f.abs().max(1.0),
+                "d {d}: {f} {grad}"
+            );
         }
         assert_eq!(stops.force(0.0, false, false), 0.0);
         assert!((stops.force(0.1, true, false) - 2e6 * 0.05f64.powi(2)).abs() < 1e-9);
