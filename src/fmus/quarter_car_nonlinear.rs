@@ -1,7 +1,8 @@
 //! The nonlinear variants of QuarterCar1DOF and QuarterCar2DOF (issue 11, section 26.7): the
 //! same model descriptions, integrated with event location by the ODE slave whenever one
-//! nonlinear element is on ([`QuarterCar1DofNonlinear`], [`QuarterCar2DofNonlinear`]); with all
-//! of them off the linear bindings step exactly ([`Linear1Dof`], [`Linear2Dof`]).
+//! nonlinear element is on ([`one_dof::QuarterCar1DofNonlinear`],
+//! [`two_dof::QuarterCar2DofNonlinear`]); with all of them off ([`one_dof::AllLinear`],
+//! [`two_dof::AllLinear`]) the linear bindings step exactly, bit for bit as before.
 
 use std::path::{Path, PathBuf};
 
@@ -19,7 +20,7 @@ use crate::models::nonlinear::{
     UnilateralTire, Wheel,
 };
 
-/// The nonlinear parameters both descriptions declare (read by [`elements!`]).
+/// The nonlinear parameters both descriptions declare (read by the `elements!` macro).
 pub struct Elements {
     pub kind: i32,
     pub c: f64,

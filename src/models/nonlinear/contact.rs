@@ -12,9 +12,9 @@ use crate::models::checks::{non_negative, positive};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UnilateralTire {
-    /// P [N/m]
+    /// P \[N/m\]
     pub stiffness: f64,
-    /// c_p [N s/m]
+    /// c_p \[N s/m\]
     pub damping: f64,
     /// W = (m_s + m_u) g \[N\]: the static load.
     pub static_load: f64,

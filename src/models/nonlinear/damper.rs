@@ -111,7 +111,7 @@ fn signed_root(v: f64, v_b: f64) -> f64 {
     }
 }
 
-/// A measured force-velocity characteristic: a CSV file of velocity [m/s] (positive in jounce)
+/// A measured force-velocity characteristic: a CSV file of velocity \[m/s\] (positive in jounce)
 /// and force \[N\] (positive in compression), as `crate::road::measured` reads road files: one
 /// point per line, `#` comments and empty lines skipped, an optional header. Velocities must
 /// increase strictly, forces must not decrease (a passive damper), and the force at zero

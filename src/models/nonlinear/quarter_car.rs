@@ -49,7 +49,7 @@ const TIRE: usize = 3;
 /// The suspension between body and wheel (or road), reduced to the wheel.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suspension {
-    /// K gamma [N/m] (Eq. 26.60).
+    /// K gamma \[N/m\] (Eq. 26.60).
     pub wheel_rate: f64,
     /// The shock absorber on its own velocity.
     pub damper: Damper,

@@ -1,7 +1,7 @@
 //! Progressive bump and rebound stops (section 26.7: the travel of a real suspension is limited
 //! by elastomer stops whose stiffness grows with compression).
 //!
-//! Beyond its clearance a stop adds F = k e^2 (e: travel beyond the clearance, k [N/m^2]): the
+//! Beyond its clearance a stop adds F = k e^2 (e: travel beyond the clearance, k \[N/m^2\]): the
 //! force and its slope are both 0 at first contact (no jump of stiffness) and the stiffness 2 k e
 //! grows with e. The potential energy of the stop is k e^3 / 3.
 
@@ -12,7 +12,7 @@ use crate::models::checks::{non_negative, positive};
 pub struct Stop {
     /// Travel at first contact \[m\].
     pub clearance: f64,
-    /// k [N/m^2]
+    /// k \[N/m^2\]
     pub stiffness: f64,
 }
 
