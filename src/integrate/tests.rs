@@ -154,3 +154,71 @@ fn blow_up_is_an_error() {
     let r = s.integrate(|_, x, dx| dx[0] = x[0] * x[0], 0.0, 2.0, &mut x);
     assert!(r.is_err(), "{r:?} x = {x:?}");
 }
+
+/// A ball dropped from 1 m bouncing with restitution e: the hybrid integration locates every
+/// impact (x = 0) to the root tolerance, so the impact times follow the closed form
+/// t_1 = sqrt(2/g), t_(k+1) = t_k + 2 e^k sqrt(2/g), and the state after the last one is exact.
+struct Ball;
+
+const G: f64 = 9.81;
+const E_RESTITUTION: f64 = 0.8;
+
+impl OdeModel for Ball {
+    type Output = ();
+    fn dimension(&self) -> usize {
+        3
+    }
+    fn nominal(&self) -> Vec<f64> {
+        vec![1.0; 3]
+    }
+    /// [height, velocity, impacts]
+    fn derivatives(&self, _t: f64, x: &[f64], _road: &Road, dx: &mut [f64]) {
+        dx[0] = x[1];
+        dx[1] = -G;
+        dx[2] = 0.0;
+    }
+    fn output(&self, _o: (), _t: f64, x: &[f64], _road: &Road) -> f64 {
+        x[0]
+    }
+    fn switches(&self) -> usize {
+        1
+    }
+    fn switching(&self, _t: f64, x: &[f64], _road: &Road, g: &mut [f64]) {
+        g[0] = x[0];
+    }
+    fn switch(&self, _i: usize, _t: f64, x: &mut [f64], _road: &Road) {
+        x[1] = -E_RESTITUTION * x[1];
+        x[2] += 1.0;
+    }
+}
+
+#[test]
+fn bouncing_ball_impacts_at_the_closed_form_times() {
+    let mut s = solver(1e-10, 3);
+    let mut x = [1.0, 0.0, 0.0];
+    let road = Road {
+        value: &[],
+        slope: &[],
+    };
+    let fall = (2.0 / G).sqrt();
+    // Five impacts: 1 + 2 (e + e^2 + e^3 + e^4) fall times; stop halfway to the sixth.
+    let mut impacts = vec![fall];
+    for k in 1..6 {
+        impacts.push(impacts[k - 1] + 2.0 * E_RESTITUTION.powi(k as i32) * fall);
+    }
+    let t_end = 0.5 * (impacts[4] + impacts[5]);
+    let mut t = 0.0;
+    let mut count = 0;
+    while t < t_end {
+        let next = (t + 0.01).min(t_end);
+        count += integrate_hybrid(&mut s, &Ball, t, next, &mut x, &road).unwrap();
+        t = next;
+    }
+    assert_eq!(count, 5);
+    // After the 5th impact the ball flies with v = e^5 sqrt(2 g) from t_5.
+    let (v5, t5) = (E_RESTITUTION.powi(5) * (2.0 * G).sqrt(), impacts[4]);
+    let tau = t_end - t5;
+    let height = v5 * tau - 0.5 * G * tau * tau;
+    assert!((x[0] - height).abs() < 1e-9, "{} vs {height}", x[0]);
+    assert!((x[1] - (v5 - G * tau)).abs() < 1e-9, "{}", x[1]);
+}
