@@ -342,3 +342,36 @@ def test_example_26_13_locks_at_low_frequency_with_10_mm():
     assert np.ptp(out[late, 1]) < 1e-2 * np.ptp(linear[late, 0])
     ref = scipy_ex13(t, h)
     assert np.max(np.abs(out[:, 2] - ref[:, 0])) < 1e-7
+
+
+def test_fmu_state_keeps_the_mode():
+    """fmi2GetFMUstate / fmi2SetFMUstate with friction and a unilateral tire: the mode (stick,
+    contact, damper side) is part of the state, so a replay from a saved state is bit for bit
+    the run after it, through lift-off and sticking."""
+    t, h = bump_knots(0.6, h0=0.1, length=0.6, speed=20.0)
+    s = Slave("QuarterCar2DOF")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["damper.kind"]], [1])
+    s.set(**{"damping_coefficient": 300.0, "damper.asymmetry": 0.3, "friction.force": 80.0})
+    s.fmu.setBoolean([s.vr["tire.unilateral"]], [True])
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    names = ["body.z", "wheel.z", "tire.airborne", "friction.sticking", "tire.total_force"]
+
+    def drive(first, last):
+        out = []
+        for i in range(first, last):
+            s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
+            s.time = t[i]
+            s.step(DT)
+            out.append(s.get(*names))
+        return out
+
+    drive(0, 60)  # on the bump, before the flight
+    state = s.fmu.getFMUstate()
+    after = drive(60, len(t) - 1)
+    s.fmu.setFMUstate(state)
+    assert drive(60, len(t) - 1) == after
+    assert any(o[2] == 1.0 for o in after)
+    s.fmu.freeFMUstate(state)
+    s.close()
