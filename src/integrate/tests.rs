@@ -187,7 +187,7 @@ impl OdeModel for Ball {
         g[0] = x[0];
     }
     fn switch(&self, _i: usize, _t: f64, x: &mut [f64], _road: &Road) {
-        x[1] = -E_RESTITUTION * x[1];
+        x[1] *= -E_RESTITUTION;
         x[2] += 1.0;
     }
 }
