@@ -148,6 +148,21 @@ pub struct AccuracyFigures {
 
 /// The master over `passes` passes of the road: [z_s, z_u] at the grid points of the first.
 fn drive(fmu: &Fmu, road: &Road, passes: usize) -> Vec<[f64; 2]> {
+    drive_at(fmu, road, passes, 1)
+}
+
+/// Largest error of body.z and wheel.z at the 10 ms points, relative to each peak, of `fmu`
+/// driven at communication steps of 10 ms / `substeps`: the road height at each step's start
+/// and, where the FMU has the input road.h_dot, its slope (the hand-written C FMU has no rate
+/// input: it holds the height over the step, as a master without slopes does).
+pub fn step_error(fmu: &Fmu, substeps: usize) -> f64 {
+    let road = Road::new();
+    relative_error(&drive_at(fmu, &road, 1, substeps), &analytic(&road))
+}
+
+/// `drive` with `substeps` communication steps per 10 ms road segment; the parameters and the
+/// rate input only where the FMU has them.
+fn drive_at(fmu: &Fmu, road: &Road, passes: usize, substeps: usize) -> Vec<[f64; 2]> {
     let parameters = [
         ("sprung_mass", MS),
         ("unsprung_mass", MU),
@@ -156,24 +171,33 @@ fn drive(fmu: &Fmu, road: &Road, passes: usize) -> Vec<[f64; 2]> {
         ("tire_stiffness", P),
         ("tire_damping", CP),
     ]
-    .map(|(name, value)| (fmu.vr(name).expect(name), value));
+    .into_iter()
+    .filter_map(|(name, value)| Some((fmu.vr(name)?, value)))
+    .collect::<Vec<_>>();
     let c = fmu.start_with(&CString::new("accuracy").unwrap(), &parameters);
-    let inputs = [fmu.vr("road.h").unwrap(), fmu.vr("road.h_dot").unwrap()];
+    let inputs: Vec<u32> = ["road.h", "road.h_dot"]
+        .iter()
+        .filter_map(|n| fmu.vr(n))
+        .collect();
+    let dt = GRID / substeps as f64;
     let outputs = [fmu.vr("body.z").unwrap(), fmu.vr("wheel.z").unwrap()];
     let api = &fmu.api;
     let mut y = vec![[0.0; 2]];
     let mut t = 0.0;
     for pass in 0..passes {
         for k in 0..SEGMENTS {
-            let (h, r) = road.segment(k);
+            let (h0, r) = road.segment(k);
             let mut out = [0.0; 2];
-            unsafe {
-                let s1 = (api.set_real)(c, inputs.as_ptr(), 2, [h, r].as_ptr());
-                let s2 = (api.do_step)(c, t, GRID, 1);
-                let s3 = (api.get_real)(c, outputs.as_ptr(), 2, out.as_mut_ptr());
-                assert_eq!(s1 | s2 | s3, OK);
+            for i in 0..substeps {
+                let h = h0 + r * (i as f64 * dt);
+                unsafe {
+                    let s1 = (api.set_real)(c, inputs.as_ptr(), inputs.len(), [h, r].as_ptr());
+                    let s2 = (api.do_step)(c, t, dt, 1);
+                    let s3 = (api.get_real)(c, outputs.as_ptr(), 2, out.as_mut_ptr());
+                    assert_eq!(s1 | s2 | s3, OK);
+                }
+                t += dt;
             }
-            t += GRID;
             if pass == 0 {
                 y.push(out);
             }

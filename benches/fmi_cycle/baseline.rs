@@ -168,6 +168,14 @@ impl VersusC {
     }
 }
 
+/// `steps` single-variable cycles (set, step, get) of `fmu`, then of the C FMU, nothing else:
+/// for a profiler's instruction counts per call.
+pub fn profile(fmu: &Fmu, c_fmu: &Fmu, steps: usize) {
+    let road = road_samples();
+    Single::new(fmu).cycles(steps, DT, &road);
+    Single::new(c_fmu).cycles(steps, DT, &road);
+}
+
 pub fn compare(fmu: &Fmu, c_fmu: &Fmu, steps: usize, reps: usize) -> VersusC {
     let road = road_samples();
     let (mut ours, mut theirs) = (Single::new(fmu), Single::new(c_fmu));

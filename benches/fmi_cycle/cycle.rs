@@ -253,3 +253,23 @@ fn memory(fmu: &Fmu, live: usize) -> f64 {
     }
     (after - before) / live as f64
 }
+
+/// Heap bytes each live instance takes: fmi2Instantiate, set-up, initialization and a first
+/// fmi2DoStep of `count` instances, measured by the allocation counter (bytes in use after
+/// minus before, per instance).
+pub fn heap_per_instance(fmu: &Fmu, count: usize) -> f64 {
+    let name = CString::new("heap").unwrap();
+    let api = &fmu.api;
+    let mut instances: Vec<Component> = Vec::with_capacity(count);
+    let bytes = crate::alloc_count::bytes_left(count, || {
+        for _ in 0..count {
+            let c = fmu.start(&name);
+            assert_eq!(unsafe { (api.do_step)(c, 0.0, DT, 1) }, OK);
+            instances.push(c);
+        }
+    });
+    for c in instances {
+        unsafe { (api.free_instance)(c) };
+    }
+    bytes
+}

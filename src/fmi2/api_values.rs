@@ -94,23 +94,14 @@ unsafe fn set<S: Slave, T: Copy + std::fmt::Display>(
                 inst.require(function, phase::SETTABLE)?;
                 let vrs = slice(vr, n, "vr")?;
                 let values = slice(values, n, "value")?;
-                let tuning = check_writes(inst, kind, vrs, values, convert)?;
-                let huge = values.iter().any(|v| convert(*v).abs() > HUGE_INPUT);
-                // A parameter change during the simulation may be refused by the model, a huge
-                // input may overflow an output: keep what to put back (cold: masters set
-                // ordinary inputs on the hot path).
-                let previous = (tuning || huge).then(|| inst.values.clone());
-                let derivatives = huge.then(|| inst.derivatives.clone());
-                let mut retune = false;
+                if check_writes(inst, kind, vrs, values, convert)? {
+                    return set_carefully(inst, kind, vrs, values, convert);
+                }
+                // The hot path: inputs of ordinary magnitude, which change no parameter.
                 for (vr, value) in vrs.iter().zip(values) {
                     let (slot, _) = inst.variable(*vr, kind)?;
-                    retune |= inst.write(slot, convert(*value));
-                }
-                if let (true, Some(previous)) = (retune, previous.clone()) {
-                    inst.retune(previous)?;
-                }
-                if let (Some(previous), Some(derivatives)) = (previous, derivatives) {
-                    inst.keep_outputs_finite(previous, derivatives)?;
+                    let retune = inst.write(slot, convert(*value));
+                    debug_assert!(!retune, "an input needs no retuning");
                 }
                 Ok(Status::Ok)
             },
@@ -118,10 +109,41 @@ unsafe fn set<S: Slave, T: Copy + std::fmt::Display>(
     }
 }
 
+/// Writes checked values of which one is not an input or is huge. A parameter change during
+/// the simulation may be refused by the model, a huge input may overflow an output: keeps what
+/// to put back first.
+#[cold]
+#[inline(never)]
+fn set_carefully<S: Slave, T: Copy>(
+    inst: &mut Instance<S>,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+    convert: impl Fn(T) -> f64 + Copy,
+) -> Outcome {
+    let huge = values.iter().any(|v| convert(*v).abs() > HUGE_INPUT);
+    let previous = inst.values.clone();
+    let derivatives = huge.then(|| inst.derivatives.clone());
+    let mut retune = false;
+    for (vr, value) in vrs.iter().zip(values) {
+        let (slot, _) = inst.variable(*vr, kind)?;
+        retune |= inst.write(slot, convert(*value));
+    }
+    if retune {
+        inst.retune(previous.clone())?;
+    }
+    if let Some(derivatives) = derivatives {
+        inst.keep_outputs_finite(previous, derivatives)?;
+    }
+    Ok(Status::Ok)
+}
+
 /// Inputs above this magnitude are checked for overflowing an output when they are set.
 pub const HUGE_INPUT: f64 = 1e100;
 
-/// Checks every value; true if one of them is not an input (a parameter or start value).
+/// Checks every value; true if one of them is not an input (a parameter or start value) or is
+/// huge (above [`HUGE_INPUT`]).
+#[inline]
 fn check_writes<S: Slave, T: Copy>(
     inst: &Instance<S>,
     kind: Kind,
@@ -129,13 +151,14 @@ fn check_writes<S: Slave, T: Copy>(
     values: &[T],
     convert: impl Fn(T) -> f64 + Copy,
 ) -> Outcome<bool> {
-    let mut tuning = false;
+    let mut careful = false;
     for (vr, value) in vrs.iter().zip(values) {
         let (slot, v) = inst.variable(*vr, kind)?;
-        inst.check_write(slot, convert(*value))?;
-        tuning |= v.causality != Causality::Input;
+        let value = convert(*value);
+        inst.check_write(slot, value)?;
+        careful |= v.causality != Causality::Input || value.abs() > HUGE_INPUT;
     }
-    Ok(tuning)
+    Ok(careful)
 }
 
 fn to_integer(v: f64) -> fmi2Integer {

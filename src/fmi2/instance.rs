@@ -223,6 +223,9 @@ fn first_non_finite_output<S: Slave>(
         derivatives,
         rate_of: S::rate_inputs(),
     };
+    if slave.outputs_surely_finite(&inputs) {
+        return None;
+    }
     if slave.evaluate_into(computed, &inputs, out) && out.iter().all(|y| y.is_finite()) {
         return None;
     }

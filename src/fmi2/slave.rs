@@ -160,6 +160,14 @@ pub trait Slave: Sized + 'static {
         true
     }
 
+    /// Whether every Real output and local is certainly finite now, shown by a bound cheaper
+    /// than evaluating them all (after every step). `false` means "not shown": the layer then
+    /// evaluates them. Never `true` when one of them is not finite.
+    #[inline]
+    fn outputs_surely_finite(&self, _inputs: &Inputs) -> bool {
+        false
+    }
+
     /// Advances by `dt` with the inputs given as lines over the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String>;
 

@@ -97,6 +97,9 @@ pub struct LinearSlave<B: LinearBinding> {
     /// Row of each value reference (dense; `NO_ROW` where no output).
     row_of_vr: Vec<u16>,
     width: usize,
+    /// Largest sum of |row entries| over the outputs' rows (order 0), or infinity: with
+    /// sum |z_i| <= m every output is at most `output_bound * m` in magnitude.
+    output_bound: f64,
     /// Slots of each road input (height and rate), in the order of `B::road()`.
     road: Vec<LineSlots>,
     calculated: Vec<(u32, f64)>,
@@ -159,6 +162,51 @@ impl<B: LinearBinding> Kernel for Evaluate<'_, B> {
             }
         }
         true
+    }
+}
+
+/// Sum of |z_i| over z = [x; h; r], at least the largest (NaN or infinite if one is).
+struct Magnitude<'a> {
+    x: &'a [f64],
+    road: &'a [LineSlots],
+    inputs: &'a Inputs<'a>,
+}
+
+impl Kernel for Magnitude<'_> {
+    type Output = f64;
+    #[inline(always)]
+    fn state(&self) -> &[f64] {
+        self.x
+    }
+    #[inline(always)]
+    fn inputs(&self) -> usize {
+        self.road.len()
+    }
+    #[inline(always)]
+    fn road(&self, j: usize) -> (f64, f64) {
+        self.inputs.line_at(self.road[j])
+    }
+    #[inline(always)]
+    fn body(self, z: &[f64], _states: usize, width: usize) -> f64 {
+        // The sum bounds the largest and, unlike f64::max, keeps a NaN or an infinity.
+        z[..width].iter().fold(0.0, |m: f64, v| m + v.abs())
+    }
+}
+
+/// Outputs whose bound `output_bound * sum |z_i|` stays below this are finite: the dot
+/// products' round-off (a factor 1 + width * 2^-53) cannot carry them to f64::MAX.
+const FINITE_BOUND: f64 = 1e300;
+
+/// Largest sum of |entries| over the first `outputs` rows of `width` (infinity if not finite).
+fn row_bound(rows: &[f64], outputs: usize, width: usize) -> f64 {
+    let bound = rows
+        .chunks_exact(width)
+        .take(outputs)
+        .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    match bound.is_finite() && rows.iter().all(|v| v.is_finite()) {
+        true => bound,
+        false => f64::INFINITY,
     }
 }
 
@@ -360,11 +408,13 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             false => None,
         };
         let m = setup.system.inputs();
+        let width = augmented.ncols();
         Ok(LinearSlave {
+            output_bound: row_bound(&rows, outputs, width),
             rows,
             outputs,
             row_of_vr,
-            width: augmented.ncols(),
+            width,
             road: B::road()
                 .iter()
                 .map(|(h, rate)| values.line_slots(*h, *rate))
@@ -392,6 +442,21 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
         self.evaluate_order(0, vrs, inputs, out)
+    }
+
+    /// Every output is a row . z: bounded by `output_bound * sum |z_i|`. The comfort
+    /// statistics are not rows: when they are on, the layer evaluates the outputs.
+    #[inline]
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        if self.comfort.is_some() {
+            return false;
+        }
+        let z = dispatch(Magnitude {
+            x: self.x.as_slice(),
+            road: &self.road,
+            inputs,
+        });
+        z.is_finite() && z * self.output_bound <= FINITE_BOUND
     }
 
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {

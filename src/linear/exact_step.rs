@@ -253,7 +253,7 @@ impl ExactStepper {
             next,
         };
         dispatch(advance);
-        if !self.scratch.iter().all(|v| v.is_finite()) {
+        if !self.scratch.as_slice().iter().all(|v| v.is_finite()) {
             return Err(format!(
                 "the state after a step of {dt:e} s would not be finite (road inputs of \
                  magnitude {:e}); the state is left at the step's start",
