@@ -70,8 +70,14 @@ fn main() {
         if is_2dof {
             accuracy = Some(accuracy::measure(&fmu, reps));
             errors = Some(targets::StepErrors {
-                fmu: [accuracy::step_error(&fmu, 10), accuracy::step_error(&fmu, 1)],
-                c: [accuracy::step_error(&c_fmu, 10), accuracy::step_error(&c_fmu, 1)],
+                fmu: [
+                    accuracy::step_error(&fmu, 10),
+                    accuracy::step_error(&fmu, 1),
+                ],
+                c: [
+                    accuracy::step_error(&c_fmu, 10),
+                    accuracy::step_error(&c_fmu, 1),
+                ],
             });
         }
         versus.push((fmu.id.clone(), baseline::compare(&fmu, &c_fmu, steps, reps)));

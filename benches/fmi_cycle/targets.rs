@@ -55,9 +55,15 @@ pub fn print(rows: &[Row], errors: Option<&StepErrors>) {
         );
     }
     if let Some(e) = errors {
-        println!("\n## Exact step beside its cost (QuarterCar2DOF and the C FMU, Example 26.3 road)\n");
-        println!("Error: largest |error| of body.z and wheel.z at the 10 ms points relative to each");
-        println!("peak, against the analytic solution (accuracy.rs); the C FMU holds road.h over a");
+        println!(
+            "\n## Exact step beside its cost (QuarterCar2DOF and the C FMU, Example 26.3 road)\n"
+        );
+        println!(
+            "Error: largest |error| of body.z and wheel.z at the 10 ms points relative to each"
+        );
+        println!(
+            "peak, against the analytic solution (accuracy.rs); the C FMU holds road.h over a"
+        );
         println!("step (it has no rate input) and integrates with 1 ms semi-implicit Euler.\n");
         println!("| FMU | cycle 1 ms (ns) | error at 1 ms | cycle 10 ms (ns) | error at 10 ms |");
         println!("|---|---|---|---|---|");

@@ -589,6 +589,61 @@ mod tests {
         }
     }
 
+    /// The bound after a step: for ordinary states it shows every output finite (so the layer
+    /// skips evaluating them); it never claims so when an output is not finite (states up to
+    /// 1e305, which overflow some outputs, an infinite and a NaN state entry); when it declines,
+    /// the outputs are evaluated as before.
+    #[test]
+    fn the_output_bound_never_calls_a_non_finite_output_finite() {
+        let start = DESCRIPTION.start_values();
+        let values = Values {
+            description: &DESCRIPTION,
+            values: &start,
+            strings: &[],
+            resources: None,
+        };
+        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        let derivatives = vec![None; start.len()];
+        let inputs = Inputs {
+            description: &DESCRIPTION,
+            values: &start,
+            derivatives: &derivatives,
+            rate_of: QuarterCar2DofFmu::road(),
+        };
+        let computed: Vec<u32> = DESCRIPTION
+            .variables
+            .iter()
+            .filter(|v| v.kind == crate::fmi2::description::Kind::Real)
+            .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
+            .map(|v| v.value_reference)
+            .collect();
+        let mut shown = Vec::new();
+        for scale in [
+            1e-3,
+            1.0,
+            1e100,
+            1e280,
+            1e290,
+            1e296,
+            1e300,
+            1e305,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            slave
+                .x
+                .copy_from_slice(&[scale, -0.5 * scale, 2.0 * scale, scale]);
+            let mut out = vec![0.0; computed.len()];
+            let evaluated = slave.evaluate_into(&computed, &inputs, &mut out);
+            let all_finite = evaluated && out.iter().all(|y| y.is_finite());
+            let claimed = slave.outputs_surely_finite(&inputs);
+            assert!(!claimed || all_finite, "state scale {scale:e}");
+            shown.push(claimed);
+        }
+        assert_eq!(&shown[..4], &[true; 4], "ordinary states are shown finite");
+        assert_eq!(&shown[7..], &[false; 3]);
+    }
+
     /// Parameters that make the first-order form non-finite or too fast for the exponential
     /// (issue 8: they hung fmi2DoStep) are refused at configuration, naming the parameter
     /// with its value and unit; the XML limits (min/max) refuse them earlier, so these values
