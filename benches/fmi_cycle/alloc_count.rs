@@ -112,7 +112,7 @@ pub unsafe extern "C" fn free(ptr: *mut c_void) {
 /// As `posix_memalign(3)`.
 #[no_mangle]
 pub unsafe extern "C" fn posix_memalign(out: *mut *mut c_void, align: usize, size: usize) -> i32 {
-    if !align.is_power_of_two() || align % std::mem::size_of::<usize>() != 0 {
+    if !align.is_power_of_two() || !align.is_multiple_of(std::mem::size_of::<usize>()) {
         return libc::EINVAL;
     }
     ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
