@@ -2,9 +2,10 @@
 //! to a [`SecondOrderSystem`] and its observations; [`LinearSlave`] does the rest (exact
 //! stepping, outputs, their derivatives, partial derivatives, state).
 
+use std::cell::OnceCell;
 use std::marker::PhantomData;
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
 use super::comfort_outputs::{ComfortRun, ComfortSpec, Figure};
 use crate::fmi2::description::{Causality, ModelDescription};
@@ -90,9 +91,12 @@ impl LinearSetup {
 }
 
 pub struct LinearSlave<B: LinearBinding> {
-    /// Output rows over z = [x; h; r], row-major, `width` values each: first every output
-    /// (order 0), then their first and second time derivatives, `outputs` rows per order.
+    /// Output rows over z = [x; h; r], row-major, `width` values each: every output (order 0).
     rows: Vec<f64>,
+    /// The rows of their first and second time derivatives, `outputs` rows per order, formed
+    /// on the first fmi2GetRealOutputDerivatives (most masters never ask: 2/3 of the rows'
+    /// memory per instance, issue 13).
+    derivative_rows: OnceCell<Vec<f64>>,
     outputs: usize,
     /// Row of each value reference (dense; `NO_ROW` where no output).
     row_of_vr: Vec<u16>,
@@ -224,8 +228,34 @@ impl<B: LinearBinding> LinearSlave<B> {
         if row == NO_ROW || order > PACKED_ORDERS {
             return None;
         }
-        let start = (order as usize * self.outputs + row as usize) * width;
-        self.rows.get(start..start + width)
+        if order == 0 {
+            let start = row as usize * width;
+            return self.rows.get(start..start + width);
+        }
+        let start = ((order as usize - 1) * self.outputs + row as usize) * width;
+        self.derivative_rows().get(start..start + width)
+    }
+
+    /// The derivative rows (orders 1 to `PACKED_ORDERS`), formed once: y^(k) = w A_aug^k z
+    /// with r constant over the line, each order from the one before.
+    #[cold]
+    fn derivative_rows(&self) -> &[f64] {
+        self.derivative_rows.get_or_init(|| {
+            let augmented = self.stepper.augmented();
+            let mut order: Vec<DVector<f64>> = self
+                .rows
+                .chunks_exact(self.width)
+                .map(DVector::from_column_slice)
+                .collect();
+            let mut rows = Vec::with_capacity(self.rows.len() * PACKED_ORDERS as usize);
+            for _ in 0..PACKED_ORDERS {
+                order = order.iter().map(|w| augmented.tr_mul(w)).collect();
+                order
+                    .iter()
+                    .for_each(|w| rows.extend_from_slice(w.as_slice()));
+            }
+            rows
+        })
     }
 
     /// Comfort output `vr` with z = [x; h; r] (`width` long); 0 when the statistics are off.
@@ -252,14 +282,9 @@ impl<B: LinearBinding> LinearSlave<B> {
         dispatch(kernel)
     }
 
-    /// Output rows over z (each output, then each derivative order up to `PACKED_ORDERS`:
-    /// y^(k) = w A_aug^k z with r constant over the line), and the row index of each value
-    /// reference.
-    fn pack_rows(
-        setup: &LinearSetup,
-        space: &StateSpace,
-        augmented: &DMatrix<f64>,
-    ) -> (Vec<f64>, usize, Vec<u16>) {
+    /// Output rows over z (each output; the derivative orders come later, from
+    /// [`Self::derivative_rows`]), and the row index of each value reference.
+    fn pack_rows(setup: &LinearSetup, space: &StateSpace) -> (Vec<f64>, usize, Vec<u16>) {
         let max_vr = setup.outputs.iter().map(|(vr, _)| *vr).max().unwrap_or(0);
         let mut row_of_vr = vec![NO_ROW; max_vr as usize + 1];
         let mut base: Vec<DVector<f64>> = Vec::new();
@@ -275,17 +300,10 @@ impl<B: LinearBinding> LinearSlave<B> {
             }
         }
         let mut rows = Vec::new();
-        let mut order: Vec<DVector<f64>> = base;
-        for k in 0..=PACKED_ORDERS {
-            if k > 0 {
-                order = order.iter().map(|w| augmented.tr_mul(w)).collect();
-            }
-            order
-                .iter()
-                .for_each(|w| rows.extend_from_slice(w.as_slice()));
-        }
+        base.iter()
+            .for_each(|w| rows.extend_from_slice(w.as_slice()));
         rows.shrink_to_fit();
-        (rows, order.len(), row_of_vr)
+        (rows, base.len(), row_of_vr)
     }
 }
 
@@ -402,7 +420,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 "the initial state (state start values and road inputs) is not finite".into(),
             );
         }
-        let (rows, outputs, row_of_vr) = Self::pack_rows(&setup, &space, &augmented);
+        let (rows, outputs, row_of_vr) = Self::pack_rows(&setup, &space);
         let comfort = match setup.comfort.enabled {
             true => Some(ComfortRun::new(&setup.comfort, &setup.system, &space)?),
             false => None,
@@ -412,6 +430,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         Ok(LinearSlave {
             output_bound: row_bound(&rows, outputs, width),
             rows,
+            derivative_rows: OnceCell::new(),
             outputs,
             row_of_vr,
             width,
@@ -587,6 +606,44 @@ mod tests {
                 assert_eq!(partial, Some(row.h[0]));
             }
         }
+    }
+
+    /// The derivative rows, formed on first use: d/dt body.z = body.v and d/dt body.v = body.a
+    /// (the kinematics of the state, Eq. 26.22), d^2/dt^2 body.z = body.a, for a state away
+    /// from rest and a moving road; unchanged when asked again. Tolerance: round-off of dot
+    /// products of O(1e4) terms.
+    #[test]
+    fn derivative_rows_formed_on_demand_follow_the_kinematics() {
+        let start = DESCRIPTION.start_values();
+        let values = Values {
+            description: &DESCRIPTION,
+            values: &start,
+            strings: &[],
+            resources: None,
+        };
+        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        slave.x.copy_from_slice(&[0.01, -0.02, 0.3, -0.4]);
+        let mut current = start.clone();
+        current[DESCRIPTION.slot(vr::ROAD_H).unwrap()] = 0.03;
+        current[DESCRIPTION.slot(vr::ROAD_H_DOT).unwrap()] = 0.5;
+        let derivatives = vec![None; start.len()];
+        let inputs = Inputs {
+            description: &DESCRIPTION,
+            values: &current,
+            derivatives: &derivatives,
+            rate_of: QuarterCar2DofFmu::road(),
+        };
+        assert!(slave.derivative_rows.get().is_none(), "not formed before use");
+        let value = |vr: u32| slave.evaluate(vr, &inputs).unwrap();
+        let derivative = |vr: u32, k: u32| slave.output_derivative(vr, k, &inputs).unwrap();
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+        for _ in 0..2 {
+            assert!(close(derivative(vr::BODY_Z, 1), value(vr::BODY_V)));
+            assert!(close(derivative(vr::BODY_V, 1), value(vr::BODY_A)));
+            assert!(close(derivative(vr::BODY_Z, 2), value(vr::BODY_A)));
+            assert!(close(derivative(vr::WHEEL_Z, 1), value(vr::WHEEL_V)));
+        }
+        assert!(slave.derivative_rows.get().is_some());
     }
 
     /// The bound after a step: for ordinary states it shows every output finite (so the layer
