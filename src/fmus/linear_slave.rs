@@ -633,7 +633,10 @@ mod tests {
             derivatives: &derivatives,
             rate_of: QuarterCar2DofFmu::road(),
         };
-        assert!(slave.derivative_rows.get().is_none(), "not formed before use");
+        assert!(
+            slave.derivative_rows.get().is_none(),
+            "not formed before use"
+        );
         let value = |vr: u32| slave.evaluate(vr, &inputs).unwrap();
         let derivative = |vr: u32, k: u32| slave.output_derivative(vr, k, &inputs).unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
