@@ -60,6 +60,10 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
         both!(self, s => s.evaluate_into(vrs, inputs, out))
     }
 
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        both!(self, s => s.outputs_surely_finite(inputs))
+    }
+
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         both!(self, s => s.step(dt, inputs))
     }
