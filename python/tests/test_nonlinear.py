@@ -191,17 +191,33 @@ def test_shipped_damper_table_runs():
     assert np.all(np.isfinite(out)) and np.max(np.abs(out[:, 1])) > 100.0
 
 
-def test_comfort_with_nonlinearity_is_refused():
-    s = RecordingSlave("QuarterCar2DOF")
-    s.fmu.setupExperiment(startTime=0.0)
-    s.fmu.setInteger([s.vr["damper.kind"]], [1])
-    s.fmu.setBoolean([s.vr["comfort.enabled"]], [True])
-    s.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        s.fmu.exitInitializationMode()
-    errors = " ".join(s.log.errors())
-    assert "comfort.enabled" in errors and "damper.kind" in errors, errors
-    s.fmu.freeInstance()
+COMFORT_FIGURES = [
+    "comfort.body.a_w", "comfort.body.a_w_rms", "comfort.body.mtvv", "comfort.body.vdv",
+    "comfort.body.a_rms", "comfort.body.crest_factor", "comfort.body.a_wf", "comfort.body.msdv",
+    "tire.force_rms", "tire.force_rms_ratio", "tire.load_min", "tire.lift_off_margin",
+    "suspension.travel_accumulated", "suspension.travel_max_jounce",
+    "suspension.travel_max_rebound",
+]
+
+
+@pytest.mark.parametrize("model", ["QuarterCar1DOF", "QuarterCar2DOF"])
+def test_comfort_figures_of_the_nonlinear_path_equal_the_exact_ones(model):
+    """comfort.enabled with a nonlinearity: the ISO 2631-1 filters and accumulators are
+    integrated with the car (crate::comfort::ode). A bump stop whose clearance is never reached
+    switches to the integrated path without changing the physics, so every figure must equal
+    the exact step's (Van Loan integrals, located maxima) to the tolerance of the integration:
+    1e-6 relative to the figure's scale over a bump and its decay, with rtol 1e-10."""
+    t, h = bump_knots(1.0)
+    starts = {"body.z": 0.01, "body.v": -0.05}
+    inert_stop = {"bump_stop.clearance": 10.0, "bump_stop.stiffness": 1e6}
+    exact = run_fmu(model, dict(starts), t, h, COMFORT_FIGURES, {"comfort.enabled": True})
+    integrated = run_fmu(model, {**starts, **inert_stop}, t, h, COMFORT_FIGURES,
+                         {"comfort.enabled": True})
+    assert np.max(np.abs(exact[-1])) > 0.0
+    scale = np.maximum(np.max(np.abs(exact), axis=0), 1e-12)
+    error = np.max(np.abs(integrated - exact), axis=0) / scale
+    worst = int(np.argmax(error))
+    assert error[worst] < 1e-6, (COMFORT_FIGURES[worst], error[worst])
 
 
 def test_step_budget_exhausted_is_a_discard_at_the_last_successful_time():

@@ -234,6 +234,24 @@ impl<M: OdeModel> OdeModel for WithComfort<M> {
         }
     }
 
+    /// The model's switching, on its own part of the state: the filters and accumulators are
+    /// smooth, and a switch leaves them as they are.
+    fn switches(&self) -> usize {
+        self.model.switches()
+    }
+
+    fn switching(&self, t: f64, x: &[f64], road: &Road, g: &mut [f64]) {
+        self.model.switching(t, &x[..self.model_states], road, g)
+    }
+
+    fn switch(&self, i: usize, t: f64, x: &mut [f64], road: &Road) {
+        self.model.switch(i, t, &mut x[..self.model_states], road)
+    }
+
+    fn make_consistent(&self, t: f64, x: &mut [f64], road: &Road) {
+        self.model.make_consistent(t, &mut x[..self.model_states], road)
+    }
+
     fn output(&self, output: Self::Output, t: f64, x: &[f64], road: &Road) -> f64 {
         match output {
             ComfortOutput::Model(o) => self.model.output(o, t, &x[..self.model_states], road),

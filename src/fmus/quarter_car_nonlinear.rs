@@ -6,11 +6,13 @@
 
 use std::path::{Path, PathBuf};
 
+use super::comfort_outputs::quarter_car_comfort;
 use super::either_slave::Choice;
 use super::linear_slave::LinearBinding;
 use super::ode_slave::{OdeBinding, OdeSetup};
 use super::quarter_car_1dof::QuarterCar1DofFmu;
 use super::quarter_car_2dof::QuarterCar2DofFmu;
+use crate::comfort::{ComfortOutput, ComfortSpec, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::integrate::Road;
@@ -31,7 +33,6 @@ pub struct Elements {
     pub friction: f64,
     pub bump: (f64, f64),
     pub rebound: (f64, f64),
-    pub comfort: bool,
 }
 
 /// [`Elements`] from the generated `Parameters` of either quarter car, by variable name.
@@ -48,7 +49,6 @@ macro_rules! elements {
             friction: p.friction_force,
             bump: (p.bump_stop_clearance, p.bump_stop_stiffness),
             rebound: (p.rebound_stop_clearance, p.rebound_stop_stiffness),
-            comfort: p.comfort_enabled,
         }
     }};
 }
@@ -57,29 +57,6 @@ impl Elements {
     /// True when every nonlinear element is off (the linear model, exact step).
     pub fn all_off(&self) -> bool {
         self.kind == 0 && self.friction == 0.0 && self.bump.1 == 0.0 && self.rebound.1 == 0.0
-    }
-
-    /// The parameter that makes the model nonlinear, for messages.
-    fn first_on(&self, unilateral: bool) -> &'static str {
-        match () {
-            _ if self.kind != 0 => "damper.kind",
-            _ if self.friction != 0.0 => "friction.force",
-            _ if self.bump.1 != 0.0 => "bump_stop.stiffness",
-            _ if self.rebound.1 != 0.0 => "rebound_stop.stiffness",
-            _ if unilateral => "tire.unilateral",
-            _ => "none",
-        }
-    }
-
-    /// Comfort statistics are not yet computed along a nonlinear integration.
-    fn refuse_comfort(&self, unilateral: bool) -> Result<(), String> {
-        if self.comfort {
-            return Err(format!(
-                "comfort.enabled = true is not available with a nonlinear suspension ({} is on): switch one of them off",
-                self.first_on(unilateral)
-            ));
-        }
-        Ok(())
     }
 
     /// The suspension at the wheel: wheel rate K gamma, damper ratio tau = sqrt(delta).
@@ -142,13 +119,24 @@ fn table_path(v: &Values, vr: u32) -> Result<PathBuf, String> {
     }
 }
 
-/// Outputs the linear variant reports as comfort statistics (0 here).
-fn comfort_zeros<M: crate::integrate::OdeModel<Output = O>>(
-    mut setup: OdeSetup<M>,
-    vrs: &[u32],
-) -> OdeSetup<M> {
-    for vr in vrs {
-        setup = setup.output(*vr, O::Zero);
+/// The nonlinear car with the comfort channels of `spec` (issue 10: the filters and
+/// accumulators integrated with the car, `crate::comfort::ode`), its initial state from the car's
+/// `x0`, and the outputs of the figures.
+fn with_comfort(
+    car: NonlinearQuarterCar,
+    x0: &[f64],
+    road: &Road,
+    spec: &ComfortSpec<O>,
+    outputs: &[(u32, O)],
+) -> OdeSetup<WithComfort<NonlinearQuarterCar>> {
+    let model = WithComfort::new(car, spec);
+    let x0 = model.initial_state(x0, road);
+    let mut setup = OdeSetup::new(model, x0);
+    for (vr, o) in outputs {
+        setup = setup.output(*vr, ComfortOutput::Model(*o));
+    }
+    for (vr, k, figure) in &spec.figures {
+        setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
     }
     setup
 }
@@ -169,7 +157,7 @@ pub mod one_dof {
     pub struct QuarterCar1DofNonlinear;
 
     impl OdeBinding for QuarterCar1DofNonlinear {
-        type Model = NonlinearQuarterCar;
+        type Model = WithComfort<NonlinearQuarterCar>;
 
         fn description() -> &'static ModelDescription {
             &DESCRIPTION
@@ -179,11 +167,10 @@ pub mod one_dof {
             &[(vr::ROAD_H, vr::ROAD_H_DOT)]
         }
 
-        fn build(v: &Values) -> Result<OdeSetup<NonlinearQuarterCar>, String> {
+        fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
             let linear = QuarterCar1DofFmu::build(v)?;
             let p = Parameters::from_values(v);
             let e = elements!(p);
-            e.refuse_comfort(false)?;
             let car = NonlinearQuarterCar {
                 sprung_mass: p.sprung_mass,
                 suspension: e.suspension(v, vr::DAMPER_TABLE, p.spring_stiffness, 1.0)?,
@@ -196,20 +183,30 @@ pub mod one_dof {
                 slope: &hd,
             };
             let x0 = car.initial_state([v.get(vr::BODY_Z), 0.0], [v.get(vr::BODY_V), 0.0], &road);
-            let mut setup = OdeSetup::new(car, x0)
-                .output(vr::BODY_Z, O::State(Z_S))
-                .output(vr::BODY_V, O::State(V_S))
-                .output(vr::BODY_A, O::BodyAcceleration)
-                .output(vr::SUSPENSION_DEFLECTION, O::Deflection)
-                .output(vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate)
-                .output(vr::SUSPENSION_SPRING_FORCE, O::SpringForce)
-                .output(vr::SUSPENSION_DAMPER_FORCE, O::DamperForce)
-                .output(vr::TIRE_FORCE, O::TireForce)
-                .output(vr::SUSPENSION_STOP_FORCE, O::StopForce)
-                .output(vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce)
-                .output(vr::FRICTION_STICKING, O::Sticking)
-                .output(vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED));
-            setup = comfort_zeros(setup, &comfort_vrs());
+            let spec = quarter_car_comfort!(
+                vr,
+                v,
+                O::BodyAcceleration,
+                O::TireForce,
+                p.sprung_mass * p.gravity,
+                O::DeflectionRate,
+                O::Deflection,
+            );
+            let outputs = [
+                (vr::BODY_Z, O::State(Z_S)),
+                (vr::BODY_V, O::State(V_S)),
+                (vr::BODY_A, O::BodyAcceleration),
+                (vr::SUSPENSION_DEFLECTION, O::Deflection),
+                (vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate),
+                (vr::SUSPENSION_SPRING_FORCE, O::SpringForce),
+                (vr::SUSPENSION_DAMPER_FORCE, O::DamperForce),
+                (vr::TIRE_FORCE, O::TireForce),
+                (vr::SUSPENSION_STOP_FORCE, O::StopForce),
+                (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
+                (vr::FRICTION_STICKING, O::Sticking),
+                (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
+            ];
+            let mut setup = with_comfort(car, &x0, &road, &spec, &outputs);
             for (vr, value) in linear.calculated_values() {
                 setup = setup.calculated(*vr, *value);
             }
@@ -217,19 +214,6 @@ pub mod one_dof {
         }
     }
 
-    fn comfort_vrs() -> [u32; 9] {
-        [
-            vr::COMFORT_BODY_A_W,
-            vr::COMFORT_BODY_A_W_RMS,
-            vr::COMFORT_BODY_MTVV,
-            vr::COMFORT_BODY_VDV,
-            vr::COMFORT_BODY_A_RMS,
-            vr::TIRE_FORCE_RMS,
-            vr::SUSPENSION_TRAVEL_ACCUMULATED,
-            vr::SUSPENSION_TRAVEL_MAX_JOUNCE,
-            vr::SUSPENSION_TRAVEL_MAX_REBOUND,
-        ]
-    }
 }
 
 pub mod two_dof {
@@ -249,7 +233,7 @@ pub mod two_dof {
     pub struct QuarterCar2DofNonlinear;
 
     impl OdeBinding for QuarterCar2DofNonlinear {
-        type Model = NonlinearQuarterCar;
+        type Model = WithComfort<NonlinearQuarterCar>;
 
         fn description() -> &'static ModelDescription {
             &DESCRIPTION
@@ -259,11 +243,10 @@ pub mod two_dof {
             &[(vr::ROAD_H, vr::ROAD_H_DOT)]
         }
 
-        fn build(v: &Values) -> Result<OdeSetup<NonlinearQuarterCar>, String> {
+        fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
             let linear = QuarterCar2DofFmu::build(v)?;
             let p = Parameters::from_values(v);
             let e = elements!(p);
-            e.refuse_comfort(p.tire_unilateral)?;
             let wheel_rate = p.spring_stiffness * p.kinematics_gamma;
             let tau = p.kinematics_delta.sqrt();
             let car = NonlinearQuarterCar {
@@ -291,27 +274,37 @@ pub mod two_dof {
                 [v.get(vr::BODY_V), v.get(vr::WHEEL_V)],
                 &road,
             );
-            let mut setup = OdeSetup::new(car, x0)
-                .output(vr::BODY_Z, O::State(Z_S))
-                .output(vr::BODY_V, O::State(V_S))
-                .output(vr::BODY_A, O::BodyAcceleration)
-                .output(vr::WHEEL_Z, O::State(Z_U))
-                .output(vr::WHEEL_V, O::State(V_U))
-                .output(vr::WHEEL_A, O::WheelAcceleration)
-                .output(vr::SUSPENSION_DEFLECTION, O::Deflection)
-                .output(vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate)
-                .output(vr::SUSPENSION_SPRING_FORCE, O::SpringForce)
-                .output(vr::SUSPENSION_DAMPER_FORCE, O::DamperForce)
-                .output(vr::TIRE_DEFLECTION, O::TireDeflection)
-                .output(vr::TIRE_FORCE, O::TireForce)
-                .output(vr::SUSPENSION_STOP_FORCE, O::StopForce)
-                .output(vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce)
-                .output(vr::FRICTION_STICKING, O::Sticking)
-                .output(vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED))
-                .output(vr::TIRE_TOTAL_FORCE, O::TireTotalForce)
-                .output(vr::TIRE_AIRBORNE, O::Airborne)
-                .output(vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE));
-            setup = comfort_zeros(setup, &comfort_vrs());
+            let spec = quarter_car_comfort!(
+                vr,
+                v,
+                O::BodyAcceleration,
+                O::TireForce,
+                (p.sprung_mass + p.unsprung_mass) * p.gravity,
+                O::DeflectionRate,
+                O::Deflection,
+            );
+            let outputs = [
+                (vr::BODY_Z, O::State(Z_S)),
+                (vr::BODY_V, O::State(V_S)),
+                (vr::BODY_A, O::BodyAcceleration),
+                (vr::WHEEL_Z, O::State(Z_U)),
+                (vr::WHEEL_V, O::State(V_U)),
+                (vr::WHEEL_A, O::WheelAcceleration),
+                (vr::SUSPENSION_DEFLECTION, O::Deflection),
+                (vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate),
+                (vr::SUSPENSION_SPRING_FORCE, O::SpringForce),
+                (vr::SUSPENSION_DAMPER_FORCE, O::DamperForce),
+                (vr::TIRE_DEFLECTION, O::TireDeflection),
+                (vr::TIRE_FORCE, O::TireForce),
+                (vr::SUSPENSION_STOP_FORCE, O::StopForce),
+                (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
+                (vr::FRICTION_STICKING, O::Sticking),
+                (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
+                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce),
+                (vr::TIRE_AIRBORNE, O::Airborne),
+                (vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE)),
+            ];
+            let mut setup = with_comfort(car, &x0, &road, &spec, &outputs);
             for (vr, value) in linear.calculated_values() {
                 setup = setup.calculated(*vr, *value);
             }
@@ -319,17 +312,4 @@ pub mod two_dof {
         }
     }
 
-    fn comfort_vrs() -> [u32; 9] {
-        [
-            vr::COMFORT_BODY_A_W,
-            vr::COMFORT_BODY_A_W_RMS,
-            vr::COMFORT_BODY_MTVV,
-            vr::COMFORT_BODY_VDV,
-            vr::COMFORT_BODY_A_RMS,
-            vr::TIRE_FORCE_RMS,
-            vr::SUSPENSION_TRAVEL_ACCUMULATED,
-            vr::SUSPENSION_TRAVEL_MAX_JOUNCE,
-            vr::SUSPENSION_TRAVEL_MAX_REBOUND,
-        ]
-    }
 }

@@ -100,8 +100,6 @@ pub enum Output {
     /// 1 in the air.
     Airborne,
     Sticking,
-    /// An output that is 0 (comfort statistics, refused with nonlinearities).
-    Zero,
 }
 
 /// Deflection, its rate and the tire's (h - z_u, h' - z_u') at one point.
@@ -366,7 +364,6 @@ impl OdeModel for NonlinearQuarterCar {
             },
             Output::Airborne => 1.0 - bit(flag(x[CONTACT])),
             Output::Sticking => bit(flag(x[STICK])),
-            Output::Zero => 0.0,
         }
     }
 
