@@ -17,6 +17,9 @@ use std::collections::{BTreeSet, HashMap};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+#[path = "build/fragments.rs"]
+mod fragments;
+
 const GUID_PLACEHOLDER: &str = "@GUID@";
 const SOURCE_CHILDREN: [&str; 3] = ["DefaultExperiment", "ModelVariables", "ModelStructure"];
 
@@ -69,13 +72,15 @@ fn main() {
     for path in &sources {
         println!("cargo:rerun-if-changed={}", path.display());
         let id = path.file_stem().unwrap().to_str().unwrap().to_string();
-        let text = read(path);
+        let text = fragments::splice(&read(path), &dir)
+            .unwrap_or_else(|e| panic!("modelDescription/{id}.xml: {e}"));
         let model = generate_model(&id, &text, &shared).unwrap_or_else(|e| {
             panic!("modelDescription/{id}.xml: {e}");
         });
         out.push_str(&model);
         ids.push(id);
     }
+    out.push_str(&fragments::module(&dir).unwrap_or_else(|e| panic!("fragments: {e}")));
     writeln!(out, "/// Every model of this crate.").unwrap();
     let list: Vec<String> = ids.iter().map(|id| format!("&{id}::DESCRIPTION")).collect();
     writeln!(

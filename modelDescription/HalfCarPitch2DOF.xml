@@ -199,6 +199,7 @@
     <ScalarVariable name="interconnection.stiffness" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="chi = chi_1 chi_2 (l_1 + l_2)^2/(l_1^2 chi_1 + l_2^2 chi_2): interconnection stiffness added in Eq. 26.118 (0 without it)">
       <Real unit="N/m"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

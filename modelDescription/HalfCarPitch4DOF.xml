@@ -229,6 +229,7 @@
     <ScalarVariable name="olley.pitch_below_1_3_hz" valueReference="89" causality="calculatedParameter" variability="fixed" initial="calculated" description="Olley rule 3: pitch frequency not above 1.3 Hz">
       <Boolean/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -92,6 +92,7 @@
     <ScalarVariable name="damping_to_optimum_ratio" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c / c_opt (Eq. 26.12)">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -118,6 +118,7 @@
     <ScalarVariable name="optimum_damping" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="c_opt = sqrt(K m_s / 2) sqrt((P + 2K)/P) (Eq. 26.29): the 2-DOF optimum with K, m_s and P, a reference only (the frame and secondary suspension are ignored)">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

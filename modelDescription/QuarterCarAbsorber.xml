@@ -115,6 +115,7 @@
     <ScalarVariable name="absorber_optimum_damping" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="(c_d)_opt = m_d/(m + m_d) sqrt(3 k m m_d/(2 (m + m_d))) (Den Hartog, Eq. 26.37) with m = m_u, k = K + P as for absorber_optimum_stiffness">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

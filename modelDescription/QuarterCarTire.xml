@@ -100,6 +100,7 @@
     <ScalarVariable name="tire.internal_frequency_2" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="second natural frequency of the tire with the rim locked (Example 26.5: 949 rad/s = 151 Hz); 0 if n &lt; 3">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

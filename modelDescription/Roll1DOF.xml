@@ -122,6 +122,8 @@
     <ScalarVariable name="stability_margin" valueReference="50" causality="calculatedParameter" variability="fixed" initial="calculated" description="chi_1 + chi_2 - m_s g h_G: net roll stiffness (Eq. 26.120); a value &lt;= 0 is refused at initialization">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
+    <!-- @fragment road_wheelbase.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

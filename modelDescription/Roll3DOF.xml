@@ -182,6 +182,8 @@
     <ScalarVariable name="roll_frequency_with_tires" valueReference="56" causality="calculatedParameter" variability="fixed" initial="calculated" description="sqrt(stability_margin_with_tires/J_x)/(2 pi): body roll frequency with the tires in series, unsprung inertia neglected">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
+    <!-- @fragment road_wheelbase.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

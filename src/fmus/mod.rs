@@ -17,25 +17,45 @@ pub mod quarter_car_2dof;
 pub mod quarter_car_3dof;
 pub mod quarter_car_absorber;
 pub mod quarter_car_tire;
+pub mod road_geometry;
 pub mod road_profile;
+pub mod road_source;
 pub mod roll_1dof;
 pub mod roll_3dof;
 
 pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 use ode_slave::OdeSlave;
+use road_geometry as geometry;
+use road_source::RoadSourced;
 
-// The slave types exported by the cdylib crates in `fmus/`.
-pub type QuarterCar1DOF = LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>;
-pub type QuarterCar2DOF = LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>;
-pub type HalfCarPitch2DOF = LinearSlave<half_car_pitch_2dof::HalfCarPitch2DofFmu>;
-pub type HalfCarPitch4DOF = LinearSlave<half_car_pitch_4dof::HalfCarPitch4DofFmu>;
-pub type QuarterCar3DOF = LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>;
-pub type QuarterCarAbsorber = LinearSlave<quarter_car_absorber::QuarterCarAbsorberFmu>;
-pub type QuarterCarTire = LinearSlave<quarter_car_tire::QuarterCarTireFmu>;
+// The slave types exported by the cdylib crates in `fmus/`; every vehicle with the built-in road.
+pub type QuarterCar1DOF =
+    RoadSourced<LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>, geometry::QuarterCar1DofRoad>;
+pub type QuarterCar2DOF =
+    RoadSourced<LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>, geometry::QuarterCar2DofRoad>;
+pub type HalfCarPitch2DOF = RoadSourced<
+    LinearSlave<half_car_pitch_2dof::HalfCarPitch2DofFmu>,
+    geometry::HalfCarPitch2DofRoad,
+>;
+pub type HalfCarPitch4DOF = RoadSourced<
+    LinearSlave<half_car_pitch_4dof::HalfCarPitch4DofFmu>,
+    geometry::HalfCarPitch4DofRoad,
+>;
+pub type QuarterCar3DOF =
+    RoadSourced<LinearSlave<quarter_car_3dof::QuarterCar3DofFmu>, geometry::QuarterCar3DofRoad>;
+pub type QuarterCarAbsorber = RoadSourced<
+    LinearSlave<quarter_car_absorber::QuarterCarAbsorberFmu>,
+    geometry::QuarterCarAbsorberRoad,
+>;
+pub type QuarterCarTire =
+    RoadSourced<LinearSlave<quarter_car_tire::QuarterCarTireFmu>, geometry::QuarterCarTireRoad>;
 pub type RoadProfile = road_profile::RoadProfileFmu;
-pub type Roll1DOF = OdeSlave<roll_1dof::Roll1DofFmu>;
-pub type Roll3DOF = either_slave::EitherSlave<
-    LinearSlave<roll_3dof::Roll3DofLinearFmu>,
-    OdeSlave<roll_3dof::Roll3DofReducedFmu>,
-    roll_3dof::HasUnsprungInertia,
+pub type Roll1DOF = RoadSourced<OdeSlave<roll_1dof::Roll1DofFmu>, geometry::Roll1DofRoad>;
+pub type Roll3DOF = RoadSourced<
+    either_slave::EitherSlave<
+        LinearSlave<roll_3dof::Roll3DofLinearFmu>,
+        OdeSlave<roll_3dof::Roll3DofReducedFmu>,
+        roll_3dof::HasUnsprungInertia,
+    >,
+    geometry::Roll3DofRoad,
 >;

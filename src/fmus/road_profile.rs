@@ -136,39 +136,93 @@ impl RoadProfileFmu {
     }
 }
 
-fn spectrum(v: &Values) -> Result<RoadSpectrum, String> {
-    let single = if v.get(vr::RANDOM_EXPLICIT) != 0.0 {
-        RoadSpectrum::single(v.get(vr::RANDOM_C), v.get(vr::RANDOM_N))
+/// Where the profile parameters are, by value reference: RoadProfile's own, or the built-in
+/// road's of the vehicle FMUs (`road_source`), which offer the same choices.
+pub struct ProfileVrs {
+    pub random_explicit: u32,
+    pub random_c: u32,
+    pub random_n: u32,
+    pub random_class: u32,
+    pub random_class_level: u32,
+    pub random_two_slope: u32,
+    pub random_break_frequency: u32,
+    pub random_high_n: u32,
+    pub random_band_low: u32,
+    pub random_band_high: u32,
+    pub random_seed: u32,
+    pub bump_height: u32,
+    pub bump_length: u32,
+    pub bump_position: u32,
+    pub ramp_slope: u32,
+    pub ramp_length: u32,
+    pub ramp_position: u32,
+    pub harmonic_amplitude: u32,
+    pub harmonic_wavelength: u32,
+    pub measured_file: u32,
+    /// The prefix of the parameter names in messages ("" or "road.").
+    pub prefix: &'static str,
+}
+
+/// RoadProfile's profile parameters.
+const OWN: ProfileVrs = ProfileVrs {
+    random_explicit: vr::RANDOM_EXPLICIT,
+    random_c: vr::RANDOM_C,
+    random_n: vr::RANDOM_N,
+    random_class: vr::RANDOM_CLASS,
+    random_class_level: vr::RANDOM_CLASS_LEVEL,
+    random_two_slope: vr::RANDOM_TWO_SLOPE,
+    random_break_frequency: vr::RANDOM_BREAK_FREQUENCY,
+    random_high_n: vr::RANDOM_HIGH_N,
+    random_band_low: vr::RANDOM_BAND_LOW,
+    random_band_high: vr::RANDOM_BAND_HIGH,
+    random_seed: vr::RANDOM_SEED,
+    bump_height: vr::BUMP_HEIGHT,
+    bump_length: vr::BUMP_LENGTH,
+    bump_position: vr::BUMP_POSITION,
+    ramp_slope: vr::RAMP_SLOPE,
+    ramp_length: vr::RAMP_LENGTH,
+    ramp_position: vr::RAMP_POSITION,
+    harmonic_amplitude: vr::HARMONIC_AMPLITUDE,
+    harmonic_wavelength: vr::HARMONIC_WAVELENGTH,
+    measured_file: vr::MEASURED_FILE,
+    prefix: "",
+};
+
+fn spectrum(v: &Values, r: &ProfileVrs) -> Result<RoadSpectrum, String> {
+    let p = r.prefix;
+    let single = if v.get(r.random_explicit) != 0.0 {
+        RoadSpectrum::single(v.get(r.random_c), v.get(r.random_n))
     } else {
         let class = RoadClass::ALL
-            .get(v.get(vr::RANDOM_CLASS) as usize)
-            .ok_or("random.class must be one of A..H")?;
+            .get(v.get(r.random_class) as usize)
+            .ok_or(format!("{p}random.class must be one of A..H"))?;
         let level = [ClassLevel::Lower, ClassLevel::Mean, ClassLevel::Upper]
-            .get(v.get(vr::RANDOM_CLASS_LEVEL) as usize)
-            .ok_or("random.class_level must be lower, mean or upper")?;
+            .get(v.get(r.random_class_level) as usize)
+            .ok_or(format!("{p}random.class_level must be lower, mean or upper"))?;
         class.spectrum(*level).ok_or(format!(
             "class {class:?} has no {level:?} bound in Table 26.1 (only B..H have a lower, A..G an upper one)"
         ))?
     };
-    let spectrum = if v.get(vr::RANDOM_TWO_SLOPE) != 0.0 {
+    let spectrum = if v.get(r.random_two_slope) != 0.0 {
         RoadSpectrum::two_slope(
             single.coefficient,
             single.exponent,
-            v.get(vr::RANDOM_BREAK_FREQUENCY),
-            v.get(vr::RANDOM_HIGH_N),
+            v.get(r.random_break_frequency),
+            v.get(r.random_high_n),
         )
     } else {
         single
     };
-    spectrum.validate()?;
+    spectrum.validate().map_err(|e| format!("{p}random: {e}"))?;
     Ok(spectrum)
 }
 
 /// The CSV file named by `measured.file`: an absolute path, or a name in `resources/`.
-fn measured_path(v: &Values) -> Result<PathBuf, String> {
-    let name = v.string(vr::MEASURED_FILE);
+fn measured_path(v: &Values, r: &ProfileVrs) -> Result<PathBuf, String> {
+    let name = v.string(r.measured_file);
+    let p = r.prefix;
     if name.is_empty() {
-        return Err("measured.file is empty: name a CSV file".into());
+        return Err(format!("{p}measured.file is empty: name a CSV file"));
     }
     let path = Path::new(name);
     if path.is_absolute() {
@@ -177,61 +231,74 @@ fn measured_path(v: &Values) -> Result<PathBuf, String> {
     match v.resources() {
         Some(dir) => Ok(dir.join(path)),
         None => Err(format!(
-            "measured.file '{name}' is relative, but the master gave no usable resource location: give an absolute path"
+            "{p}measured.file '{name}' is relative, but the master gave no usable resource location: give an absolute path"
         )),
     }
 }
 
-fn profile(v: &Values) -> Result<Profile, String> {
-    let track_width = v.get(vr::TRACK_WIDTH);
-    Ok(match v.get(vr::PROFILE_KIND) as i64 {
+/// The profile of kind `kind` (0 flat, 1 random, 2 bump, 3 ramp, 4 harmonic, 5 measured) from
+/// the parameters at `r`, on two tracks `track_width` apart.
+pub fn profile_from(
+    v: &Values,
+    r: &ProfileVrs,
+    kind: i64,
+    track_width: f64,
+) -> Result<Profile, String> {
+    let p = r.prefix;
+    Ok(match kind {
         0 => Profile::Flat,
         1 => {
             let spec = RandomRoadSpec {
-                spectrum: spectrum(v)?,
+                spectrum: spectrum(v, r)?,
                 band: SpatialBand {
-                    low: v.get(vr::RANDOM_BAND_LOW),
-                    high: v.get(vr::RANDOM_BAND_HIGH),
+                    low: v.get(r.random_band_low),
+                    high: v.get(r.random_band_high),
                 },
-                seed: v.get(vr::RANDOM_SEED) as u64,
+                seed: v.get(r.random_seed) as u64,
                 track_width,
             };
-            Profile::Random(Box::new(RandomRoad::new(spec)?))
+            let road = RandomRoad::new(spec).map_err(|e| format!("{p}random: {e}"))?;
+            Profile::Random(Box::new(road))
         }
         2 => {
             let bump = Bump {
-                height: v.get(vr::BUMP_HEIGHT),
-                length: v.get(vr::BUMP_LENGTH),
-                position: v.get(vr::BUMP_POSITION),
+                height: v.get(r.bump_height),
+                length: v.get(r.bump_length),
+                position: v.get(r.bump_position),
             };
-            bump.validate()?;
+            bump.validate().map_err(|e| format!("{p}{e}"))?;
             Profile::Bump(bump)
         }
         3 => {
             let ramp = Ramp {
-                slope: v.get(vr::RAMP_SLOPE),
-                length: v.get(vr::RAMP_LENGTH),
-                position: v.get(vr::RAMP_POSITION),
+                slope: v.get(r.ramp_slope),
+                length: v.get(r.ramp_length),
+                position: v.get(r.ramp_position),
                 track_width,
             };
-            ramp.validate()?;
+            ramp.validate().map_err(|e| format!("{p}{e}"))?;
             Profile::Ramp(ramp)
         }
         4 => {
             let (amplitude, wavelength) = (
-                v.get(vr::HARMONIC_AMPLITUDE),
-                v.get(vr::HARMONIC_WAVELENGTH),
+                v.get(r.harmonic_amplitude),
+                v.get(r.harmonic_wavelength),
             );
-            finite("harmonic.amplitude", amplitude)?;
-            positive("harmonic.wavelength", wavelength)?;
+            finite(&format!("{p}harmonic.amplitude"), amplitude)?;
+            positive(&format!("{p}harmonic.wavelength"), wavelength)?;
             Profile::Harmonic {
                 amplitude,
                 wavelength,
             }
         }
-        5 => Profile::Measured(Box::new(MeasuredProfile::read(&measured_path(v)?)?)),
-        other => return Err(format!("profile.kind {other} is not one of 0..5")),
+        5 => Profile::Measured(Box::new(MeasuredProfile::read(&measured_path(v, r)?)?)),
+        other => return Err(format!("the profile kind {other} is not one of 0..5")),
     })
+}
+
+fn profile(v: &Values) -> Result<Profile, String> {
+    let kind = v.get(vr::PROFILE_KIND) as i64;
+    profile_from(v, &OWN, kind, v.get(vr::TRACK_WIDTH))
 }
 
 impl Slave for RoadProfileFmu {

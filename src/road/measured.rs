@@ -90,6 +90,14 @@ impl MeasuredProfile {
         Ok(())
     }
 
+    /// The smallest distance between two points of the profile \[m\] (infinite for one point).
+    pub fn smallest_spacing(&self) -> f64 {
+        self.distance
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Height and slope at `x` on `track` (piecewise linear: h'' = h''' = 0 between points).
     pub fn jet(&self, track: usize, x: f64) -> Jet {
         let (d, h) = (&self.distance, &self.height[track]);

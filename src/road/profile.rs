@@ -98,6 +98,20 @@ impl Ramp {
 }
 
 impl Profile {
+    /// The shortest wavelength the profile contains \[m\] (infinite for a flat road): the band's
+    /// upper end of a random road, a bump's 2·length (a half sine), a ramp's length (its kinks),
+    /// twice the smallest spacing of a measured profile (its Nyquist wavelength).
+    pub fn shortest_wavelength(&self) -> f64 {
+        match self {
+            Profile::Flat => f64::INFINITY,
+            Profile::Random(road) => 1.0 / road.spec().band.high,
+            Profile::Bump(bump) => 2.0 * bump.length,
+            Profile::Ramp(ramp) => ramp.length,
+            Profile::Harmonic { wavelength, .. } => *wavelength,
+            Profile::Measured(m) => 2.0 * m.smallest_spacing(),
+        }
+    }
+
     pub fn jet(&mut self, track: usize, x: f64) -> Jet {
         match self {
             Profile::Flat => Jet::ZERO,
