@@ -351,3 +351,6 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,24 +1,34 @@
 //! A lazily generated ISO 8608 random road on two tracks.
 //!
-//! Method (documented in the README's road section):
-//! - The road is cut into overlapping segments of length L = N·Δx, one every L/2. Segment s is a
+//! Method (documented in docs/road.md):
+//! - The band [n_low, n_high] is split into m = ⌈log₂(n_high/n_low)⌉ sub-bands of equal ratio
+//!   r = (n_high/n_low)^(1/m) ≤ 2. Each sub-band [e_j, e_{j+1}] is realised on its own: its own
+//!   sample spacing Δx_j = 1/(8 e_{j+1}) and segment length L_j = N Δx_j = 16/e_{j+1} ≥ 8/e_j
+//!   with N = 128 samples, so that every sub-band needs only N samples per segment whatever the
+//!   band's width. The road is the sum of the sub-bands (independent random
+//!   numbers: their PSDs add up to the band's).
+//! - A sub-band is cut into overlapping segments of length L, one every L/2. Segment s is a
 //!   periodic realisation Σ_k (a_k cos 2π n_k ξ + b_k sin 2π n_k ξ) on the bins n_k = k/L, with
-//!   a_k, b_k independent normal numbers keyed by (seed, s, k) (counter-based, `rng`), of variance
-//!   σ_k² = ∫ S̄(n) dn over the bin [n_k − 1/2L, n_k + 1/2L] ∩ band (Eq. 26.1, `spectrum`). Outside
-//!   the band the amplitudes are zero: the band is realised with sharp edges, to the resolution
-//!   1/L, and Σ σ_k² is the variance of the band exactly (`RoadSpectrum::variance`).
+//!   a_k, b_k independent normal numbers keyed by (seed, sub-band and track, s, k)
+//!   (counter-based, `rng`), of variance σ_k² = ∫ S̄(n) dn over the bin
+//!   [n_k − 1/2L, n_k + 1/2L] ∩ sub-band (Eq. 26.1, `spectrum`). Outside the sub-band the
+//!   amplitudes are zero: Σ σ_k² over all sub-bands is the variance of the band exactly
+//!   (`RoadSpectrum::variance`).
 //! - The right track's amplitudes are γ_k·(left) + √(1 − γ_k²)·(independent), with γ the
 //!   isotropic-road coherence (`coherence`), so the cross-spectrum is γ S̄.
 //! - Height, slope and curvature are sampled by three inverse FFTs (the exact derivatives of the
-//!   series) at Δx = 1/(8 n_high) and interpolated by quintic Hermite polynomials (C², height,
-//!   slope and curvature exact at the samples).
-//! - At any x two segments overlap; the road is cos θ·(older) + sin θ·(newer), θ = π/2·q(u) with
-//!   u ∈ [0, 1) across the overlap and q the C² smoothstep 10u³ − 15u⁴ + 6u⁵. cos² + sin² = 1
-//!   keeps the variance at every point; the slow modulation only decorrelates lags comparable to
-//!   L/2 (L ≥ 8 / n_low, about 820 m for the default band). The road is C² everywhere.
-//! - A segment is generated when first needed and kept in a cache of `CACHE` segments: memory is
-//!   bounded and the cost per metre does not depend on the distance driven. Every value is a
-//!   pure function of (parameters, seed, x): the same bits whatever the order of evaluation.
+//!   series) at Δx and interpolated by quintic Hermite polynomials (C², height, slope and
+//!   curvature exact at the samples).
+//! - At any x two segments overlap; the sub-band is cos θ·(older) + sin θ·(newer),
+//!   θ = π/2·q(u) with u ∈ [0, 1) across the overlap and q the C² smoothstep 10u³ − 15u⁴ + 6u⁵.
+//!   cos² + sin² = 1 keeps the variance at every point; the slow modulation only decorrelates
+//!   lags comparable to L/2 (4 wavelengths of the sub-band's lowest frequency). The road is C²
+//!   everywhere.
+//! - Segments are generated when first needed and kept in a cache of `CACHE` per sub-band
+//!   (two overlap at any x; room for every axle of a vehicle): memory is bounded (m·CACHE·2·N·3
+//!   numbers: 0.49 MB for the default band, was 12.6 MB with one band on 65536 samples) and the
+//!   cost per metre does not depend on the distance driven. Every value is a pure function of
+//!   (parameters, seed, x): the same bits whatever the order of evaluation.
 
 use super::coherence;
 use super::fft::{inverse_dft, Complex};
@@ -28,10 +38,12 @@ use super::spectrum::{RoadSpectrum, SpatialBand};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-/// Segments kept in memory: two overlap at any x; the axles can straddle one more boundary.
-const CACHE: usize = 4;
-/// Largest FFT length (band ratio n_high/n_low up to 4096).
-const MAX_SAMPLES: usize = 1 << 18;
+/// Segments kept in memory per sub-band: two overlap at any x, for each of up to four axles.
+const CACHE: usize = 8;
+/// Samples per segment (a sub-band of ratio 2 needs 8/(e_j Δx_j) = 128).
+const SAMPLES: usize = 128;
+/// At most this many sub-bands (a band ratio n_high/n_low up to 2²⁰).
+const MAX_SUB_BANDS: usize = 20;
 
 /// The parameters of a random road.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,35 +60,30 @@ struct Segment {
     tracks: [Vec<[f64; 3]>; 2],
 }
 
-/// The road: its spectrum per bin, and the cache of generated segments.
-pub struct RandomRoad {
-    spec: RandomRoadSpec,
+/// One sub-band of the road: its spectrum per bin, and the cache of generated segments.
+#[derive(Clone)]
+struct SubBand {
+    /// Streams 2·stream and 2·stream + 1 of the random numbers (left and right track).
+    stream: u64,
     dx: f64,
-    samples: usize,
     /// (σ_k, γ_k) per bin k = 0..N/2.
     bins: Vec<(f64, f64)>,
     cache: Vec<(i64, Arc<Segment>)>,
+}
+
+/// The road: the sum of its sub-bands.
+#[derive(Clone)]
+pub struct RandomRoad {
+    spec: RandomRoadSpec,
+    bands: Vec<SubBand>,
 }
 
 impl std::fmt::Debug for RandomRoad {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         f.debug_struct("RandomRoad")
             .field("spec", &self.spec)
-            .field("dx", &self.dx)
-            .field("samples", &self.samples)
+            .field("sub_bands", &self.bands.len())
             .finish()
-    }
-}
-
-impl Clone for RandomRoad {
-    fn clone(&self) -> Self {
-        RandomRoad {
-            spec: self.spec,
-            dx: self.dx,
-            samples: self.samples,
-            bins: self.bins.clone(),
-            cache: self.cache.clone(),
-        }
     }
 }
 
@@ -90,48 +97,91 @@ impl RandomRoad {
                 spec.track_width
             ));
         }
-        let dx = 1.0 / (8.0 * spec.band.high);
-        let wanted = (8.0 / (spec.band.low * dx)).ceil();
-        if wanted > MAX_SAMPLES as f64 {
+        let ratio = spec.band.high / spec.band.low;
+        let count = libm::ceil(libm::log2(ratio) - 1e-12).max(1.0);
+        if count > MAX_SUB_BANDS as f64 {
             return Err(format!(
-                "the spatial band [{}, {}] cycles/m is too wide: at most a ratio of {} between its ends",
-                spec.band.low,
-                spec.band.high,
-                MAX_SAMPLES / 64
+                "the spatial band [{}, {}] cycles/m is too wide: at most a ratio of 2^{MAX_SUB_BANDS} between its ends",
+                spec.band.low, spec.band.high
             ));
         }
-        let samples = (wanted as usize).next_power_of_two().max(64);
-        let bins = bin_table(&spec, samples as f64 * dx, samples);
-        Ok(RandomRoad {
-            spec,
-            dx,
-            samples,
-            bins,
-            cache: Vec::with_capacity(CACHE),
-        })
+        let count = count as usize;
+        let edge = |j: usize| match j {
+            0 => spec.band.low,
+            j if j == count => spec.band.high,
+            j => spec.band.low * libm::pow(ratio, j as f64 / count as f64),
+        };
+        let bands = (0..count)
+            .map(|j| {
+                let band = SpatialBand {
+                    low: edge(j),
+                    high: edge(j + 1),
+                };
+                let dx = 1.0 / (8.0 * band.high);
+                SubBand {
+                    stream: j as u64,
+                    dx,
+                    bins: bin_table(&spec, band, SAMPLES as f64 * dx, SAMPLES),
+                    cache: Vec::with_capacity(CACHE),
+                }
+            })
+            .collect();
+        Ok(RandomRoad { spec, bands })
     }
 
     pub fn spec(&self) -> &RandomRoadSpec {
         &self.spec
     }
 
-    /// Segment length L \[m\].
+    /// The longest segment length L \[m\] (the lowest sub-band's; the others join elsewhere).
     pub fn segment_length(&self) -> f64 {
-        self.samples as f64 * self.dx
+        self.bands[0].length()
+    }
+
+    /// Number of sub-bands.
+    pub fn sub_bands(&self) -> usize {
+        self.bands.len()
     }
 
     /// Σ σ_k²: the variance the synthesis realises \[m²\].
     pub fn synthesised_variance(&self) -> f64 {
-        self.bins.iter().map(|(s, _)| s * s).sum()
+        self.bands
+            .iter()
+            .flat_map(|b| b.bins.iter())
+            .map(|(s, _)| s * s)
+            .sum()
+    }
+
+    /// Bytes of road samples in memory now, and at most (every cache full).
+    pub fn cache_bytes(&self) -> (usize, usize) {
+        let segment = 2 * SAMPLES * std::mem::size_of::<[f64; 3]>();
+        let now = self.bands.iter().map(|b| b.cache.len()).sum::<usize>();
+        (now * segment, self.bands.len() * CACHE * segment)
     }
 
     /// Height and its x-derivatives on track `track` (0 left, 1 right) at distance `x` \[m\].
     pub fn jet(&mut self, track: usize, x: f64) -> Jet {
-        let half = self.segment_length() / 2.0;
+        let seed = self.spec.seed;
+        let mut sum = Jet::ZERO;
+        for band in &mut self.bands {
+            sum = sum + band.jet(seed, track, x);
+        }
+        sum
+    }
+}
+
+impl SubBand {
+    fn length(&self) -> f64 {
+        SAMPLES as f64 * self.dx
+    }
+
+    fn jet(&mut self, seed: u64, track: usize, x: f64) -> Jet {
+        let half = self.length() / 2.0;
         let interval = (x / half).floor();
         let k = interval as i64;
         let u = x / half - interval;
-        let (older, newer) = (self.segment(k - 1), self.segment(k));
+        let older = self.segment(seed, k - 1);
+        let newer = self.segment(seed, k);
         let a = self.interpolate(&older, track, x - (k - 1) as f64 * half);
         let b = self.interpolate(&newer, track, x - k as f64 * half);
         let (cos, sin) = fade_angle(u, half).cos_sin();
@@ -141,22 +191,24 @@ impl RandomRoad {
     /// Quintic Hermite interpolation in segment `seg` at local coordinate `local` ∈ [0, L).
     fn interpolate(&self, seg: &Segment, track: usize, local: f64) -> Jet {
         let xi = (local / self.dx).max(0.0);
-        let j = (xi.floor() as usize).min(self.samples - 1);
+        let j = (xi.floor() as usize).min(SAMPLES - 1);
         let t = xi - j as f64;
         let data = &seg.tracks[track];
-        let (p, q) = (data[j], data[(j + 1) % self.samples]);
+        let (p, q) = (data[j], data[(j + 1) % SAMPLES]);
         quintic(p, q, self.dx, t)
     }
 
-    fn segment(&mut self, index: i64) -> Arc<Segment> {
+    fn segment(&mut self, seed: u64, index: i64) -> Arc<Segment> {
         if let Some(pos) = self.cache.iter().position(|(i, _)| *i == index) {
-            let entry = self.cache.remove(pos);
-            self.cache.push(entry);
+            if pos + 1 != self.cache.len() {
+                let entry = self.cache.remove(pos);
+                self.cache.push(entry);
+            }
         } else {
             if self.cache.len() == CACHE {
                 self.cache.remove(0);
             }
-            let seg = Arc::new(self.generate(index));
+            let seg = Arc::new(self.generate(seed, index));
             self.cache.push((index, seg));
         }
         self.cache.last().unwrap().1.clone()
@@ -164,17 +216,17 @@ impl RandomRoad {
 
     /// Segment `index`: random amplitudes, then h, h', h'' by inverse FFTs, both tracks in one
     /// complex transform (left in the real part, right in the imaginary part).
-    fn generate(&self, index: i64) -> Segment {
-        let n = self.samples;
-        let length = n as f64 * self.dx;
-        let seed = self.spec.seed;
+    fn generate(&self, seed: u64, index: i64) -> Segment {
+        let n = SAMPLES;
+        let length = self.length();
+        let (left_stream, right_stream) = (2 * self.stream, 2 * self.stream + 1);
         let mut spectrum = vec![((0.0, 0.0), (0.0, 0.0)); n / 2];
         for (k, &(sigma, gamma)) in self.bins.iter().enumerate().skip(1) {
             if sigma == 0.0 {
                 continue;
             }
-            let (a, b) = normal_pair(seed, 0, index, k as u64);
-            let (c, d) = normal_pair(seed, 1, index, k as u64);
+            let (a, b) = normal_pair(seed, left_stream, index, k as u64);
+            let (c, d) = normal_pair(seed, right_stream, index, k as u64);
             let mix = (1.0 - gamma * gamma).max(0.0).sqrt();
             // one-sided coefficient C = (a − i b)σ of Re Σ C e^{+i2πkj/N}
             let left = (sigma * a, -sigma * b);
@@ -210,14 +262,19 @@ fn cmul(a: Complex, b: Complex) -> Complex {
     (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
 }
 
-/// (σ_k, γ_k) for the bins k = 0..N/2 of a segment of length `length`.
-fn bin_table(spec: &RandomRoadSpec, length: f64, samples: usize) -> Vec<(f64, f64)> {
+/// (σ_k, γ_k) for the bins k = 0..N/2 of a segment of length `length`, within `band`.
+fn bin_table(
+    spec: &RandomRoadSpec,
+    band: SpatialBand,
+    length: f64,
+    samples: usize,
+) -> Vec<(f64, f64)> {
     let dn = 1.0 / length;
     (0..samples / 2)
         .map(|k| {
             let centre = k as f64 * dn;
-            let low = (centre - dn / 2.0).max(spec.band.low);
-            let high = (centre + dn / 2.0).min(spec.band.high);
+            let low = (centre - dn / 2.0).max(band.low);
+            let high = (centre + dn / 2.0).min(band.high);
             if k == 0 || high <= low {
                 return (0.0, 0.0);
             }
