@@ -81,8 +81,9 @@ fn rear_axle_sees_the_front_one_wheelbase_later() {
 
 /// ḣ = V h' and the higher orders against finite differences in time of a drive at
 /// V = 14 + 2.5 t (constant acceleration): central differences over ±1e-6 s, i.e. ±1.7e-5 m
-/// (truncation h''' δx²/6 ≈ 6e-9 for |h'''| ≈ 100 m⁻² of this class D road, round-off
-/// ~1e-16·|h|/δt ≈ 1e-12; bounds 1e-6 relative to the scale of each derivative).
+/// (truncation V h''' δx²/6 ≈ 1e-7 m/s in ḣ for |h'''| ≈ 150 m⁻² of this class D road,
+/// round-off ~1e-16·|h|/δt ≈ 1e-12; bounds 1e-6 relative to the scale of each derivative, the
+/// scale of ḣ at least 1 m/s: 10 times the truncation).
 #[test]
 fn time_derivatives_follow_the_chain_rule() {
     let profile = random_profile(9);
@@ -100,7 +101,7 @@ fn time_derivatives_follow_the_chain_rule() {
     let h_ddot = fd(|m| m.h_dot);
     let h_dddot = fd(|m| m.h_ddot);
     assert!(
-        (h_dot - c.h_dot).abs() < 1e-6 * c.h_dot.abs().max(0.1),
+        (h_dot - c.h_dot).abs() < 1e-6 * c.h_dot.abs().max(1.0),
         "{h_dot} {}",
         c.h_dot
     );

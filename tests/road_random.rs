@@ -1,6 +1,6 @@
 //! The lazy random road against its specification: spectrum (Eq. 26.1, Table 26.1) by Welch's
 //! method, variance = ∫ PSD over the band, isotropic left/right coherence, determinism whatever
-//! the order of evaluation, independence of seeds, smoothness across segment boundaries.
+//! the order of evaluation, independence of seeds, smoothness across segment boundaries, memory.
 
 use ride_comfort::road::fft::inverse_dft;
 use ride_comfort::road::{
@@ -316,4 +316,30 @@ fn time_domain_psd_follows_eq_26_3() {
             a as f64 * df
         );
     }
+}
+
+/// Memory does not grow with distance and stays well under 1 MB (issue 9; one band on 65536
+/// samples needed 12.6 MB): two axles 2.66 m apart over 2 km of the default band, in 10
+/// octave sub-bands of 256 samples, 4 segments kept each (⌈2.66/(L/2)⌉ + 3 for the top one).
+#[test]
+fn memory_is_bounded_and_small() {
+    let road = RandomRoad::new(spec(3)).unwrap();
+    assert_eq!(road.sub_bands(), 10);
+    let mut drive = Drive::new(Profile::Random(Box::new(road)), [0.0, 2.66, 0.0, 0.0], 1.5);
+    let (mut peak, mut most) = (0, 0);
+    for step in 0..200_000 {
+        drive.distance = step as f64 * 0.01;
+        for axle in 0..2 {
+            drive.axle(axle);
+        }
+        if let Profile::Random(road) = &drive.profile {
+            let (now, bound) = road.cache_bytes();
+            assert!(now <= bound);
+            (peak, most) = (peak.max(now), bound);
+        }
+    }
+    let segment = 2 * 256 * 3 * 8;
+    assert_eq!(most, 10 * 4 * segment);
+    assert!(peak > 10 * 2 * segment && peak <= most, "{peak} bytes");
+    eprintln!("road samples in memory: at most {most} bytes, {peak} used");
 }

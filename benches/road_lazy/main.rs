@@ -2,7 +2,8 @@
 //!
 //! Drives two axles (2.66 m apart) on two tracks over an ISO class C road at 20 m/s with a
 //! 0.5 ms communication step (1 cm of road per step), evaluating all four wheels at each step,
-//! and reports the time per metre and the resident memory before and after. Run with
+//! and reports the time per metre, the bytes of road samples held (`RandomRoad::cache_bytes`)
+//! and the resident memory before and after. Run with
 //! `cargo bench --bench road_lazy`.
 
 use std::time::Instant;
@@ -19,7 +20,7 @@ fn resident_mb() -> f64 {
     pages.map_or(f64::NAN, |p| p * 4096.0 / 1e6)
 }
 
-fn drive(length: f64) -> (f64, f64, f64) {
+fn drive(length: f64) -> (f64, f64, f64, usize) {
     let road = RandomRoad::new(RandomRoadSpec {
         spectrum: RoadClass::C.spectrum(ClassLevel::Mean).unwrap(),
         band: SpatialBand::default(),
@@ -43,18 +44,23 @@ fn drive(length: f64) -> (f64, f64, f64) {
     }
     let seconds = start.elapsed().as_secs_f64();
     std::hint::black_box(sum);
-    (seconds / length * 1e6, before, resident_mb())
+    let bytes = match &drive.profile {
+        Profile::Random(road) => road.cache_bytes().0,
+        _ => 0,
+    };
+    (seconds / length * 1e6, before, resident_mb(), bytes)
 }
 
 fn main() {
-    println!("| drive | µs per metre | RSS before [MB] | RSS after [MB] |");
-    println!("|---|---|---|---|");
+    println!("| drive | µs per metre | road samples [kB] | RSS before [MB] | RSS after [MB] |");
+    println!("|---|---|---|---|---|");
     for (label, length) in [
         ("100 m", 100.0),
         ("100 km", 100_000.0),
         ("100 m again", 100.0),
     ] {
-        let (per_metre, before, after) = drive(length);
-        println!("| {label} | {per_metre:.2} | {before:.1} | {after:.1} |");
+        let (per_metre, before, after, bytes) = drive(length);
+        let kb = bytes as f64 / 1e3;
+        println!("| {label} | {per_metre:.2} | {kb:.0} | {before:.1} | {after:.1} |");
     }
 }

@@ -53,7 +53,10 @@ impl Motion {
 }
 
 impl Drive {
-    pub fn new(profile: Profile, offsets: [f64; MAX_AXLES], track_width: f64) -> Drive {
+    pub fn new(mut profile: Profile, offsets: [f64; MAX_AXLES], track_width: f64) -> Drive {
+        if let Profile::Random(road) = &mut profile {
+            road.reserve_span(offsets.iter().fold(0.0, |a: f64, b| a.max(*b)));
+        }
         Drive {
             profile,
             distance: 0.0,

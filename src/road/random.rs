@@ -3,9 +3,9 @@
 //! Method (documented in docs/road.md):
 //! - The band [n_low, n_high] is split into m = ⌈log₂(n_high/n_low)⌉ sub-bands of equal ratio
 //!   r = (n_high/n_low)^(1/m) ≤ 2. Each sub-band [e_j, e_{j+1}] is realised on its own: its own
-//!   sample spacing Δx_j = 1/(8 e_{j+1}) and segment length L_j = N Δx_j = 16/e_{j+1} ≥ 8/e_j
-//!   with N = 128 samples, so that every sub-band needs only N samples per segment whatever the
-//!   band's width. The road is the sum of the sub-bands (independent random
+//!   sample spacing Δx_j = 1/(4 e_{j+1}) and segment length L_j = N Δx_j = 64/e_{j+1} ≥ 32/e_j
+//!   with N = 256 samples (32 bins of 1/L_j per octave), so that every sub-band needs only N
+//!   samples per segment whatever the band's width. The road is the sum of the sub-bands (independent random
 //!   numbers: their PSDs add up to the band's).
 //! - A sub-band is cut into overlapping segments of length L, one every L/2. Segment s is a
 //!   periodic realisation Σ_k (a_k cos 2π n_k ξ + b_k sin 2π n_k ξ) on the bins n_k = k/L, with
@@ -22,11 +22,12 @@
 //! - At any x two segments overlap; the sub-band is cos θ·(older) + sin θ·(newer),
 //!   θ = π/2·q(u) with u ∈ [0, 1) across the overlap and q the C² smoothstep 10u³ − 15u⁴ + 6u⁵.
 //!   cos² + sin² = 1 keeps the variance at every point; the slow modulation only decorrelates
-//!   lags comparable to L/2 (4 wavelengths of the sub-band's lowest frequency). The road is C²
+//!   lags comparable to L/2 (16 or more wavelengths of the sub-band's lowest frequency). The road is C²
 //!   everywhere.
-//! - Segments are generated when first needed and kept in a cache of `CACHE` per sub-band
-//!   (two overlap at any x; room for every axle of a vehicle): memory is bounded (m·CACHE·2·N·3
-//!   numbers: 0.49 MB for the default band, was 12.6 MB with one band on 65536 samples) and the
+//! - Segments are generated when first needed and kept in a cache per sub-band (the two that
+//!   overlap at any x and one more, plus room for axles behind each other, `reserve_span`):
+//!   memory is bounded (Σ capacity·2·N·3 numbers: 0.37 MB for the default band and one axle,
+//!   0.49 MB for two axles 2.66 m apart, was 12.6 MB with one band on 65536 samples) and the
 //!   cost per metre does not depend on the distance driven. Every value is a pure function of
 //!   (parameters, seed, x): the same bits whatever the order of evaluation.
 
@@ -38,10 +39,17 @@ use super::spectrum::{RoadSpectrum, SpatialBand};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-/// Segments kept in memory per sub-band: two overlap at any x, for each of up to four axles.
-const CACHE: usize = 8;
-/// Samples per segment (a sub-band of ratio 2 needs 8/(e_j Δx_j) = 128).
-const SAMPLES: usize = 128;
+/// Segments kept in memory per sub-band when all the wheels are at one x: the two that overlap
+/// there, and one more (see `reserve_span` for axles behind each other).
+const CACHE: usize = 3;
+/// Most segments kept per sub-band, whatever the span of the axles.
+const MAX_CACHE: usize = 64;
+/// Samples per segment: 32 bins of 1/L per octave (L = 64/e_{j+1}), so that the realised PSD is
+/// smooth on the scale of a third of an octave.
+const SAMPLES: usize = 256;
+/// Samples per shortest wavelength of a sub-band (quintic Hermite with exact h, h', h'': the
+/// height is interpolated to 3e-4 of the amplitude of a component at e_{j+1}).
+const PER_WAVELENGTH: f64 = 4.0;
 /// At most this many sub-bands (a band ratio n_high/n_low up to 2²⁰).
 const MAX_SUB_BANDS: usize = 20;
 
@@ -69,6 +77,8 @@ struct SubBand {
     /// (σ_k, γ_k) per bin k = 0..N/2.
     bins: Vec<(f64, f64)>,
     cache: Vec<(i64, Arc<Segment>)>,
+    /// Segments kept at most.
+    capacity: usize,
 }
 
 /// The road: the sum of its sub-bands.
@@ -117,12 +127,13 @@ impl RandomRoad {
                     low: edge(j),
                     high: edge(j + 1),
                 };
-                let dx = 1.0 / (8.0 * band.high);
+                let dx = 1.0 / (PER_WAVELENGTH * band.high);
                 SubBand {
                     stream: j as u64,
                     dx,
                     bins: bin_table(&spec, band, SAMPLES as f64 * dx, SAMPLES),
                     cache: Vec::with_capacity(CACHE),
+                    capacity: CACHE,
                 }
             })
             .collect();
@@ -136,6 +147,16 @@ impl RandomRoad {
     /// The longest segment length L \[m\] (the lowest sub-band's; the others join elsewhere).
     pub fn segment_length(&self) -> f64 {
         self.bands[0].length()
+    }
+
+    /// Keeps enough segments for wheels spread over `span` metres (the axles' offsets) to be
+    /// read one after the other without generating a segment twice: ⌈span/(L/2)⌉ + 3 per
+    /// sub-band, at most `MAX_CACHE`.
+    pub fn reserve_span(&mut self, span: f64) {
+        for band in &mut self.bands {
+            let extra = (span.max(0.0) / (band.length() / 2.0)).ceil();
+            band.capacity = (CACHE as f64 + extra).min(MAX_CACHE as f64) as usize;
+        }
     }
 
     /// Number of sub-bands.
@@ -156,7 +177,8 @@ impl RandomRoad {
     pub fn cache_bytes(&self) -> (usize, usize) {
         let segment = 2 * SAMPLES * std::mem::size_of::<[f64; 3]>();
         let now = self.bands.iter().map(|b| b.cache.len()).sum::<usize>();
-        (now * segment, self.bands.len() * CACHE * segment)
+        let most = self.bands.iter().map(|b| b.capacity).sum::<usize>();
+        (now * segment, most * segment)
     }
 
     /// Height and its x-derivatives on track `track` (0 left, 1 right) at distance `x` \[m\].
@@ -205,7 +227,7 @@ impl SubBand {
                 self.cache.push(entry);
             }
         } else {
-            if self.cache.len() == CACHE {
+            if self.cache.len() >= self.capacity {
                 self.cache.remove(0);
             }
             let seg = Arc::new(self.generate(seed, index));
