@@ -85,8 +85,8 @@ impl RoadProfileFmu {
     fn refresh(&mut self) {
         for axle in 0..MAX_AXLES {
             self.jets[axle] = if axle < self.axle_count {
-                let (left, right) = (self.drive.wheel(axle, 0), self.drive.wheel(axle, 1));
-                let (centre, alpha) = self.drive.axle(axle);
+                let [left, right] = self.drive.wheels(axle);
+                let (centre, alpha) = self.drive.centre_and_slope(left, right);
                 [left, right, centre, alpha]
             } else {
                 [Jet::ZERO; 4]

@@ -84,9 +84,20 @@ impl Drive {
         self.profile.jet(track, x)
     }
 
+    /// Jets of both wheels of `axle` (left, right) at the current distance.
+    pub fn wheels(&mut self, axle: usize) -> [Jet; 2] {
+        let x = self.distance - self.offsets[axle];
+        self.profile.jets(x)
+    }
+
     /// (centreline height, transverse slope α = (h_left − h_right)/track) jets of `axle`.
     pub fn axle(&mut self, axle: usize) -> (Jet, Jet) {
-        let (left, right) = (self.wheel(axle, 0), self.wheel(axle, 1));
+        let [left, right] = self.wheels(axle);
+        self.centre_and_slope(left, right)
+    }
+
+    /// (centreline height, transverse slope) from the jets of the two wheels of an axle.
+    pub fn centre_and_slope(&self, left: Jet, right: Jet) -> (Jet, Jet) {
         let centre = (left + right).scale(0.5);
         let alpha = if self.track_width > 0.0 {
             (left - right).scale(1.0 / self.track_width)

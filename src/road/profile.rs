@@ -112,6 +112,14 @@ impl Profile {
         }
     }
 
+    /// The jets of both tracks at `x`.
+    pub fn jets(&mut self, x: f64) -> [Jet; 2] {
+        match self {
+            Profile::Random(road) => road.jets(x),
+            _ => [self.jet(0, x), self.jet(1, x)],
+        }
+    }
+
     pub fn jet(&mut self, track: usize, x: f64) -> Jet {
         match self {
             Profile::Flat => Jet::ZERO,

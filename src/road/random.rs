@@ -183,10 +183,16 @@ impl RandomRoad {
 
     /// Height and its x-derivatives on track `track` (0 left, 1 right) at distance `x` \[m\].
     pub fn jet(&mut self, track: usize, x: f64) -> Jet {
+        self.jets(x)[track]
+    }
+
+    /// The jets of both tracks at `x` (one look-up of the segments for both).
+    pub fn jets(&mut self, x: f64) -> [Jet; 2] {
         let seed = self.spec.seed;
-        let mut sum = Jet::ZERO;
+        let mut sum = [Jet::ZERO; 2];
         for band in &mut self.bands {
-            sum = sum + band.jet(seed, track, x);
+            let [left, right] = band.jets(seed, x);
+            sum = [sum[0] + left, sum[1] + right];
         }
         sum
     }
@@ -197,17 +203,20 @@ impl SubBand {
         SAMPLES as f64 * self.dx
     }
 
-    fn jet(&mut self, seed: u64, track: usize, x: f64) -> Jet {
+    fn jets(&mut self, seed: u64, x: f64) -> [Jet; 2] {
         let half = self.length() / 2.0;
         let interval = (x / half).floor();
         let k = interval as i64;
         let u = x / half - interval;
         let older = self.segment(seed, k - 1);
         let newer = self.segment(seed, k);
-        let a = self.interpolate(&older, track, x - (k - 1) as f64 * half);
-        let b = self.interpolate(&newer, track, x - k as f64 * half);
         let (cos, sin) = fade_angle(u, half).cos_sin();
-        cos * a + sin * b
+        let (local_old, local_new) = (x - (k - 1) as f64 * half, x - k as f64 * half);
+        [0, 1].map(|track| {
+            let a = self.interpolate(&older, track, local_old);
+            let b = self.interpolate(&newer, track, local_new);
+            cos * a + sin * b
+        })
     }
 
     /// Quintic Hermite interpolation in segment `seg` at local coordinate `local` ∈ [0, L).
