@@ -34,7 +34,7 @@ const MAX_LINES: usize = 4;
 pub const SUBSTEPS_PER_WAVELENGTH: f64 = 32.0;
 /// More substeps than this in one communication step are refused (a step far too long for the
 /// road's resolution).
-pub const MAX_SUBSTEPS: f64 = 1e6;
+pub const MAX_SUBSTEPS: f64 = 1e5;
 
 /// Where on the road a road input is.
 #[derive(Clone, Copy, Debug, PartialEq)]
