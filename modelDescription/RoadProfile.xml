@@ -95,6 +95,9 @@
     <ScalarVariable name="measured.file" valueReference="38" causality="parameter" variability="fixed" description="CSV file of distance [m], height [m] (one column: both tracks) or left and right heights: a name in the FMU's resources/ folder, or an absolute path">
       <String start="example_profile.csv"/>
     </ScalarVariable>
+    <ScalarVariable name="iri.sample_spacing" valueReference="440" causality="parameter" variability="fixed" description="dx: spacing of the profile samples the IRI outputs are computed from (ASTM E1926: at most 0.25 m, the moving average's base)">
+      <Real unit="m" min="0.001" max="0.25" start="0.05"/>
+    </ScalarVariable>
     <ScalarVariable name="travelled_distance" valueReference="100" causality="output" variability="continuous" initial="calculated" description="x: distance of the first axle along the road, integrated exactly for a speed linear over each step">
       <Real unit="m"/>
     </ScalarVariable>
@@ -200,6 +203,12 @@
     <ScalarVariable name="road.axle4.alpha_dot" valueReference="177" causality="output" variability="continuous" initial="calculated" description="d alpha/dt at the fourth axle">
       <Real unit="rad/s"/>
     </ScalarVariable>
+    <ScalarVariable name="road.front.left.iri" valueReference="441" causality="output" variability="continuous" initial="calculated" description="IRI of the profile produced so far under the first axle's left wheel (from start_distance): the golden car of section 26.4.3 at 80 km/h on the profile in distance, whatever the vehicle speed, as ASTM E1926 (Eq. 26.34, errata); 0 until 11.25 m of profile">
+      <Real unit="m/km"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.front.right.iri" valueReference="442" causality="output" variability="continuous" initial="calculated" description="IRI of the profile produced so far under the first axle's right wheel, as road.front.left.iri">
+      <Real unit="m/km"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -238,6 +247,8 @@
       <Unknown name="road.axle4.h_dot" dependencies="vehicle.speed"/>
       <Unknown name="road.axle4.alpha" dependencies=""/>
       <Unknown name="road.axle4.alpha_dot" dependencies="vehicle.speed"/>
+      <Unknown name="road.front.left.iri" dependencies=""/>
+      <Unknown name="road.front.right.iri" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

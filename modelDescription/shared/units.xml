@@ -23,4 +23,5 @@
   <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
   <Unit name="1/m"><BaseUnit m="-1"/></Unit>
   <Unit name="1"><BaseUnit/></Unit>
+  <Unit name="m/km"><BaseUnit factor="0.001"/></Unit>
 </UnitDefinitions>

@@ -135,13 +135,15 @@ def test_accelerating_vehicle_distance_and_rear_axle():
 
 def test_rates_and_output_derivatives_against_differences():
     """h_dot = V dh/dx and the output derivatives (orders 1, 2) against central differences in
-    time of the FMU's own outputs, at V = 25 m/s with a = -2 m/s^2. Steps of 1e-5 s (0.25 mm
-    of road): truncation |h'''| (V dt)^2 / 6 ~ 1e-6 relative; bounds 1e-4 relative to scale."""
+    time of the FMU's own outputs, at V = 25 m/s with a = -2 m/s^2. Steps of 2e-6 s (0.05 mm
+    of road): truncation V^3 |h'''| dt^2 / 6 = 1e-8 |h'''| m/s (at 1e-5 s: 2.6e-7 |h'''|, found
+    4.5e-5 m/s, 2e-4 relative: |h'''| ~ 170 m^-2 at this point of the class E road); round-off
+    1e-16 |h| / dt ~ 1e-12; bounds 1e-4 relative to scale."""
     s = road({"vehicle.speed": 25.0}, integers={"random.seed": 5, "random.class": 4})
     s.fmu.setRealInputDerivatives([s.vr["vehicle.speed"]], [1], [-2.0])
     names = ["road.front.right.h", "road.front.right.h_dot", "road.rear.alpha", "road.rear.alpha_dot"]
     vrs = [s.vr[n] for n in names]
-    dt = 1e-5
+    dt = 2e-6
     s.step(0.5)
     prev = np.array(s.get(*names))
     d1 = np.array(s.fmu.getRealOutputDerivatives(vrs, [1] * 4))
@@ -317,3 +319,56 @@ def test_directional_derivatives_of_the_rates_with_respect_to_the_speed():
         assert abs(g - v / 18.0) <= 1e-15 * max(abs(v), 1.0)
     assert got[3:] == [0.0, 0.0]
     s.close()
+
+
+def test_golden_car_suspension_travel_over_distance_equals_the_road_iri():
+    """Issue 10: QuarterCar2DOF with the golden-car parameters (section 26.4.3, m_s = 250 kg),
+    comfort.enabled, on its built-in class C road at 80 km/h: suspension.travel_accumulated /
+    distance over 1 km equals RoadProfile's road.front.left.iri on the same road (same seed)
+    driven at another speed (15 m/s: the IRI does not depend on it). What separates them: the
+    IRI's 250 mm moving average and 11 m initial slope against the car's raw profile from rest;
+    tolerance 3 %."""
+    ms, seed, length = 250.0, 3, 1000.0
+    car = RecordingSlave("QuarterCar2DOF")
+    car.fmu.setupExperiment(startTime=0.0)
+    car.fmu.setInteger([car.vr["road.source"], car.vr["road.random.class"], car.vr["road.random.seed"]],
+                       [1, 2, seed])
+    car.fmu.setBoolean([car.vr["comfort.enabled"]], [True])
+    car.set(**{"road.speed": 80.0 / 3.6, "sprung_mass": ms, "unsprung_mass": 0.15 * ms,
+               "spring_stiffness": 63.3 * ms, "damping_coefficient": 6.0 * ms,
+               "tire_stiffness": 653.0 * ms, "tire_damping": 0.0})
+    car.fmu.enterInitializationMode()
+    car.fmu.exitInitializationMode()
+    dt = 2e-3
+    for _ in range(int(round(length / (80.0 / 3.6) / dt))):
+        car.step(dt)
+    travel_iri = 1000.0 * car.get("suspension.travel_accumulated")[0] / length
+    s = road({"vehicle.speed": 15.0}, integers={"profile.kind": KIND["random"], "random.class": 2,
+                                                  "random.seed": seed, "axle_count": 1})
+    for _ in range(int(round(length / 15.0 / 0.01))):
+        s.step(0.01)
+    assert abs(s.get("travelled_distance")[0] - length) < 1e-6
+    road_iri = s.get("road.front.left.iri")[0]
+    assert 4.0 < road_iri < 11.0  # class C: the usual range (tests/comfort_iri.rs)
+    assert abs(travel_iri - road_iri) < 0.03 * road_iri, (travel_iri, road_iri)
+    car.close()
+    s.close()
+
+
+def test_iri_is_part_of_the_fmu_state():
+    s = road({"vehicle.speed": 25.0}, integers={"profile.kind": KIND["random"], "random.class": 3})
+    for _ in range(400):
+        s.step(0.01)
+    state = s.fmu.getFMUstate()
+    t0, first = s.time, []
+    for _ in range(200):
+        s.step(0.01)
+        first.append(s.get("road.front.left.iri", "road.front.right.iri"))
+    s.fmu.setFMUstate(state)
+    s.time = t0
+    again = []
+    for _ in range(200):
+        s.step(0.01)
+        again.append(s.get("road.front.left.iri", "road.front.right.iri"))
+    assert np.array_equal(np.array(first), np.array(again))
+    assert first[-1][0] > 0.0 and first[-1][0] != first[-1][1]

@@ -18,6 +18,7 @@ pub mod quarter_car_3dof;
 pub mod quarter_car_absorber;
 pub mod quarter_car_tire;
 pub mod road_geometry;
+pub mod road_iri;
 pub mod road_profile;
 pub mod road_source;
 pub mod roll_1dof;

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, Slave, Values};
 use crate::generated::RoadProfile::{vr, DESCRIPTION};
+use super::road_iri::RoadIri;
 use crate::road::profile::{finite, positive};
 use crate::road::{
     Bump, ClassLevel, Drive, Jet, MeasuredProfile, Motion, Profile, Ramp, RandomRoad,
@@ -79,6 +80,8 @@ pub struct RoadProfileFmu {
     axle_count: usize,
     /// Jets (d^k h/dx^k) per axle: [left, right, centre, alpha].
     jets: [[Jet; 4]; MAX_AXLES],
+    /// The IRI of the first axle's tracks so far.
+    iri: RoadIri,
 }
 
 impl RoadProfileFmu {
@@ -125,6 +128,13 @@ impl RoadProfileFmu {
         if vr == vr::TRAVELLED_DISTANCE {
             let d = [self.drive.distance, speed, acceleration, 0.0];
             return Some(d[extra_order.min(3) as usize]);
+        }
+        if let Some(track) = [vr::ROAD_FRONT_LEFT_IRI, vr::ROAD_FRONT_RIGHT_IRI]
+            .iter()
+            .position(|&iri| iri == vr)
+        {
+            // a running mean: its time derivatives are not provided (0)
+            return Some(if extra_order == 0 { self.iri.iri(track) } else { 0.0 });
         }
         let (source, order) = Self::lookup(vr)?;
         let motion = Motion::from_jet(self.jet(source), speed, acceleration);
@@ -320,10 +330,13 @@ impl Slave for RoadProfileFmu {
         let track_width = v.get(vr::TRACK_WIDTH);
         let mut drive = Drive::new(profile(v)?, offsets, track_width);
         drive.distance = v.get(vr::START_DISTANCE);
+        let mut iri = RoadIri::new(drive.distance, v.get(vr::IRI_SAMPLE_SPACING))?;
+        iri.advance(&mut drive.profile, drive.distance);
         let mut slave = RoadProfileFmu {
             drive,
             axle_count: v.get(vr::AXLE_COUNT) as usize,
             jets: [[Jet::ZERO; 4]; MAX_AXLES],
+            iri,
         };
         slave.refresh();
         Ok(slave)
@@ -340,6 +353,7 @@ impl Slave for RoadProfileFmu {
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         let (speed, acceleration) = Self::speed(inputs);
         self.drive.advance(speed, acceleration, dt)?;
+        self.iri.advance(&mut self.drive.profile, self.drive.distance);
         self.refresh();
         Ok(())
     }
@@ -350,7 +364,7 @@ impl Slave for RoadProfileFmu {
 
     /// The rates V·h' depend on the speed: ∂(V h')/∂V = h'; heights and slopes do not.
     fn partial_derivative(&self, unknown: u32, known: u32, _inputs: &Inputs) -> Option<f64> {
-        if unknown == vr::TRAVELLED_DISTANCE {
+        if [vr::TRAVELLED_DISTANCE, vr::ROAD_FRONT_LEFT_IRI, vr::ROAD_FRONT_RIGHT_IRI].contains(&unknown) {
             return Some(0.0);
         }
         let (source, order) = Self::lookup(unknown)?;
@@ -361,19 +375,24 @@ impl Slave for RoadProfileFmu {
         })
     }
 
+    /// The distance, then the IRI meters.
     fn save_state(&self) -> Vec<f64> {
-        vec![self.drive.distance]
+        let mut out = vec![self.drive.distance];
+        self.iri.save_into(&mut out);
+        out
     }
 
     fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
         match state {
-            [distance] if distance.is_finite() => {
+            [distance, iri @ ..] if distance.is_finite() => {
+                self.iri.restore(iri)?;
                 self.drive.distance = *distance;
                 self.refresh();
                 Ok(())
             }
             _ => Err(format!(
-                "a RoadProfile state is one finite distance, got {state:?}"
+                "a RoadProfile state starts with a finite distance, got {} numbers",
+                state.len()
             )),
         }
     }
