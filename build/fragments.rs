@@ -64,7 +64,9 @@ fn note_inputs(text: &str) -> String {
         let end = start + rest[start..].find('>').expect("a ScalarVariable tag ends");
         let tag = &rest[start..end];
         out.push_str(&rest[..start]);
-        let at = tag.find("description=\"").map(|i| i + "description=\"".len());
+        let at = tag
+            .find("description=\"")
+            .map(|i| i + "description=\"".len());
         match at.filter(|_| tag.contains("causality=\"input\"")) {
             Some(at) => {
                 let close = at + tag[at..].find('"').expect("a description ends");

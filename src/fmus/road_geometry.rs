@@ -58,8 +58,16 @@ macro_rules! roll_lines {
     ($model:ident) => {{
         use crate::generated::$model::vr;
         &[
-            (vr::ROAD_FRONT_ALPHA, vr::ROAD_FRONT_ALPHA_DOT, Point::Alpha(0)),
-            (vr::ROAD_REAR_ALPHA, vr::ROAD_REAR_ALPHA_DOT, Point::Alpha(1)),
+            (
+                vr::ROAD_FRONT_ALPHA,
+                vr::ROAD_FRONT_ALPHA_DOT,
+                Point::Alpha(0),
+            ),
+            (
+                vr::ROAD_REAR_ALPHA,
+                vr::ROAD_REAR_ALPHA_DOT,
+                Point::Alpha(1),
+            ),
         ]
     }};
 }

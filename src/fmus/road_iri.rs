@@ -127,7 +127,10 @@ mod tests {
             let exact = 1000.0 * 2.0 / PI * relative_displacement(nu * V).norm() * slope;
             let err = (value - exact).abs() / exact;
             eprintln!("harmonic λ = {wavelength} m: IRI {value:.4} m/km, closed form {exact:.4}");
-            assert!(err < 5e-3, "λ = {wavelength} m: {value} vs {exact} m/km ({err:e})");
+            assert!(
+                err < 5e-3,
+                "λ = {wavelength} m: {value} vs {exact} m/km ({err:e})"
+            );
         }
     }
 
@@ -149,7 +152,9 @@ mod tests {
     /// at Z = [s₁₁, 0, s₁₁, 0] with the 11 m slope, IRI = 1000·mean |Z₁ − Z₃|.
     fn direct_astm(profile: &mut Profile, length: f64, dx: f64) -> f64 {
         let n = (length / dx).round() as usize;
-        let h: Vec<f64> = (0..=n).map(|i| profile.jet(0, i as f64 * dx).value()).collect();
+        let h: Vec<f64> = (0..=n)
+            .map(|i| profile.jet(0, i as f64 * dx).value())
+            .collect();
         let k = (0.25 / dx).round() as usize;
         let first = (11.0 / dx).round() as usize;
         let s11 = (h[first] - h[0]) / 11.0;
@@ -173,7 +178,9 @@ mod tests {
                 let k2 = f(add(z, k1, dt / 2.0), s);
                 let k3 = f(add(z, k2, dt / 2.0), s);
                 let k4 = f(add(z, k3, dt), s);
-                z = std::array::from_fn(|j| z[j] + dt / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]));
+                z = std::array::from_fn(|j| {
+                    z[j] + dt / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j])
+                });
             }
             sum += (z[0] - z[2]).abs();
             count += 1;
@@ -207,7 +214,10 @@ mod tests {
             eprintln!("class {class:?}: IRI {value:.3} m/km");
             assert!(value > low && value < high, "{class:?}: IRI {value} m/km");
             if let Some(p) = previous {
-                assert!((value / p - 2.0).abs() < 1e-9, "{class:?}: {value} after {p}");
+                assert!(
+                    (value / p - 2.0).abs() < 1e-9,
+                    "{class:?}: {value} after {p}"
+                );
             }
             previous = Some(value);
         }

@@ -4,10 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
+use super::road_iri::RoadIri;
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, Slave, Values};
 use crate::generated::RoadProfile::{vr, DESCRIPTION};
-use super::road_iri::RoadIri;
 use crate::road::profile::{finite, positive};
 use crate::road::{
     Bump, ClassLevel, Drive, Jet, MeasuredProfile, Motion, Profile, Ramp, RandomRoad,
@@ -134,7 +134,11 @@ impl RoadProfileFmu {
             .position(|&iri| iri == vr)
         {
             // a running mean: its time derivatives are not provided (0)
-            return Some(if extra_order == 0 { self.iri.iri(track) } else { 0.0 });
+            return Some(if extra_order == 0 {
+                self.iri.iri(track)
+            } else {
+                0.0
+            });
         }
         let (source, order) = Self::lookup(vr)?;
         let motion = Motion::from_jet(self.jet(source), speed, acceleration);
@@ -208,7 +212,9 @@ fn spectrum(v: &Values, r: &ProfileVrs) -> Result<RoadSpectrum, String> {
             .ok_or(format!("{p}random.class must be one of A..H"))?;
         let level = [ClassLevel::Lower, ClassLevel::Mean, ClassLevel::Upper]
             .get(v.get(r.random_class_level) as usize)
-            .ok_or(format!("{p}random.class_level must be lower, mean or upper"))?;
+            .ok_or(format!(
+                "{p}random.class_level must be lower, mean or upper"
+            ))?;
         class.spectrum(*level).ok_or(format!(
             "class {class:?} has no {level:?} bound in Table 26.1 (only B..H have a lower, A..G an upper one)"
         ))?
@@ -290,10 +296,8 @@ pub fn profile_from(
             Profile::Ramp(ramp)
         }
         4 => {
-            let (amplitude, wavelength) = (
-                v.get(r.harmonic_amplitude),
-                v.get(r.harmonic_wavelength),
-            );
+            let (amplitude, wavelength) =
+                (v.get(r.harmonic_amplitude), v.get(r.harmonic_wavelength));
             finite(&format!("{p}harmonic.amplitude"), amplitude)?;
             positive(&format!("{p}harmonic.wavelength"), wavelength)?;
             Profile::Harmonic {
@@ -353,7 +357,8 @@ impl Slave for RoadProfileFmu {
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         let (speed, acceleration) = Self::speed(inputs);
         self.drive.advance(speed, acceleration, dt)?;
-        self.iri.advance(&mut self.drive.profile, self.drive.distance);
+        self.iri
+            .advance(&mut self.drive.profile, self.drive.distance);
         self.refresh();
         Ok(())
     }
@@ -364,7 +369,13 @@ impl Slave for RoadProfileFmu {
 
     /// The rates V·h' depend on the speed: ∂(V h')/∂V = h'; heights and slopes do not.
     fn partial_derivative(&self, unknown: u32, known: u32, _inputs: &Inputs) -> Option<f64> {
-        if [vr::TRAVELLED_DISTANCE, vr::ROAD_FRONT_LEFT_IRI, vr::ROAD_FRONT_RIGHT_IRI].contains(&unknown) {
+        if [
+            vr::TRAVELLED_DISTANCE,
+            vr::ROAD_FRONT_LEFT_IRI,
+            vr::ROAD_FRONT_RIGHT_IRI,
+        ]
+        .contains(&unknown)
+        {
             return Some(0.0);
         }
         let (source, order) = Self::lookup(unknown)?;

@@ -112,7 +112,9 @@ impl BuiltIn {
         }
         let (wheelbase, track) = G::layout(v);
         if !(wheelbase.is_finite() && wheelbase >= 0.0) {
-            return Err(format!("the wheelbase must not be negative, got {wheelbase} m"));
+            return Err(format!(
+                "the wheelbase must not be negative, got {wheelbase} m"
+            ));
         }
         let kind = v.get(vr::ROAD_SOURCE) as i64;
         let profile = profile_from(v, &BUILT_IN, kind, track)?;
@@ -126,7 +128,10 @@ impl BuiltIn {
                 .slot(vr)
                 .unwrap_or_else(|| panic!("road input {vr} is not in the model description"))
         };
-        assert!(G::lines().len() <= MAX_LINES, "at most {MAX_LINES} road inputs");
+        assert!(
+            G::lines().len() <= MAX_LINES,
+            "at most {MAX_LINES} road inputs"
+        );
         let slots = G::lines()
             .iter()
             .map(|&(h, rate, point)| (slot(h), slot(rate), point))

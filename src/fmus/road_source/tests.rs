@@ -117,8 +117,12 @@ fn built_in_road_equals_a_fine_co_simulation() {
         vb[slot(qc::vr::ROAD_H)] = j.0[0];
         vb[slot(qc::vr::ROAD_H_DOT)] = speed * j.0[1];
         for (k, out) in outputs.iter().enumerate() {
-            let a = wrapped.evaluate(*out, &inputs::<QuarterCar2DOF>(&v, &d)).unwrap();
-            let b = bare.evaluate(*out, &inputs::<LinearSlave2>(&vb, &d)).unwrap();
+            let a = wrapped
+                .evaluate(*out, &inputs::<QuarterCar2DOF>(&v, &d))
+                .unwrap();
+            let b = bare
+                .evaluate(*out, &inputs::<LinearSlave2>(&vb, &d))
+                .unwrap();
             err[k] += (a - b).powi(2);
             norm[k] += b * b;
         }
@@ -126,7 +130,10 @@ fn built_in_road_equals_a_fine_co_simulation() {
     for k in 0..2 {
         let relative = (err[k] / norm[k]).sqrt();
         eprintln!("output {k}: relative r.m.s. difference {relative:.2e}");
-        assert!(relative < 1e-3, "output {k}: relative r.m.s. difference {relative}");
+        assert!(
+            relative < 1e-3,
+            "output {k}: relative r.m.s. difference {relative}"
+        );
     }
 }
 
@@ -136,8 +143,7 @@ fn built_in_road_equals_a_fine_co_simulation() {
 fn rear_axle_sees_the_front_one_wheelbase_later() {
     use crate::generated::HalfCarPitch4DOF::vr as hv;
     let (mut car, v) = configure::<HalfCarPitch4DOF>(&CLASS_C).unwrap();
-    let wheelbase = v[slot4(hv::FRONT_AXLE_DISTANCE)]
-        + v[slot4(hv::REAR_AXLE_DISTANCE)];
+    let wheelbase = v[slot4(hv::FRONT_AXLE_DISTANCE)] + v[slot4(hv::REAR_AXLE_DISTANCE)];
     let d = vec![None; v.len()];
     let dt = 1e-3;
     let mut front = Vec::new();
@@ -157,12 +163,17 @@ fn rear_axle_sees_the_front_one_wheelbase_later() {
         let shift = x - wheelbase - x0;
         assert!(shift.abs() < 1e-12, "{shift}");
         assert!((rear.0 - ahead.0).abs() <= 1e-12, "{i}: {rear:?} {ahead:?}");
-        assert!((rear.1 - ahead.1).abs() <= 20.0 * 100.0 * 1e-12, "{i}: {rear:?} {ahead:?}");
+        assert!(
+            (rear.1 - ahead.1).abs() <= 20.0 * 100.0 * 1e-12,
+            "{i}: {rear:?} {ahead:?}"
+        );
     }
 }
 
 fn slot4(vr: u32) -> usize {
-    crate::generated::HalfCarPitch4DOF::DESCRIPTION.slot(vr).unwrap()
+    crate::generated::HalfCarPitch4DOF::DESCRIPTION
+        .slot(vr)
+        .unwrap()
 }
 
 /// A state saved mid-run and restored into a fresh slave continues bit for bit (Roll3DOF:
@@ -188,7 +199,10 @@ fn restored_state_continues_bit_for_bit() {
         );
         assert_eq!(x.to_bits(), y.to_bits());
     }
-    assert!(a.evaluate(rv::BODY_ROLL, &i).unwrap() != 0.0, "the road moved the car");
+    assert!(
+        a.evaluate(rv::BODY_ROLL, &i).unwrap() != 0.0,
+        "the road moved the car"
+    );
 }
 
 /// Bad road parameters are refused with a message naming them.
@@ -208,11 +222,17 @@ fn bad_road_parameters_are_refused() {
     assert!(e.contains("road.bump.length"), "{e}");
     let e = bad(&[(vr::ROAD_SOURCE, 5.0)]);
     assert!(e.contains("road.measured.file"), "{e}");
-    let e = bad(&[(vr::ROAD_SOURCE, 1.0), (vr::ROAD_RANDOM_CLASS, 0.0), (vr::ROAD_RANDOM_CLASS_LEVEL, 0.0)]);
+    let e = bad(&[
+        (vr::ROAD_SOURCE, 1.0),
+        (vr::ROAD_RANDOM_CLASS, 0.0),
+        (vr::ROAD_RANDOM_CLASS_LEVEL, 0.0),
+    ]);
     assert!(e.contains("no Lower bound"), "{e}");
     // a step far too long for the road's resolution
     let (mut car, v) = configure::<QuarterCar2DOF>(&CLASS_C).unwrap();
     let d = vec![None; v.len()];
-    let e = car.step(1e4, &inputs::<QuarterCar2DOF>(&v, &d)).unwrap_err();
+    let e = car
+        .step(1e4, &inputs::<QuarterCar2DOF>(&v, &d))
+        .unwrap_err();
     assert!(e.contains("shorter communication step"), "{e}");
 }
