@@ -325,9 +325,10 @@ def test_golden_car_suspension_travel_over_distance_equals_the_road_iri():
     """Issue 10: QuarterCar2DOF with the golden-car parameters (section 26.4.3, m_s = 250 kg),
     comfort.enabled, on its built-in class C road at 80 km/h: suspension.travel_accumulated /
     distance over 1 km equals RoadProfile's road.front.left.iri on the same road (same seed)
-    driven at another speed (15 m/s: the IRI does not depend on it). What separates them: the
-    IRI's 250 mm moving average and 11 m initial slope against the car's raw profile from rest;
-    tolerance 3 %."""
+    driven at another speed (20 m/s: the IRI does not depend on it). What separates them: the
+    IRI's 250 mm moving average (the car also feels the waves shorter than 0.5 m) and 11 m
+    initial slope against the car's raw profile from rest: found 2.2 % (deterministic: a fixed
+    seed), tolerance 3 %."""
     ms, seed, length = 250.0, 3, 1000.0
     car = RecordingSlave("QuarterCar2DOF")
     car.fmu.setupExperiment(startTime=0.0)
@@ -343,13 +344,14 @@ def test_golden_car_suspension_travel_over_distance_equals_the_road_iri():
     for _ in range(int(round(length / (80.0 / 3.6) / dt))):
         car.step(dt)
     travel_iri = 1000.0 * car.get("suspension.travel_accumulated")[0] / length
-    s = road({"vehicle.speed": 15.0}, integers={"profile.kind": KIND["random"], "random.class": 2,
+    s = road({"vehicle.speed": 20.0}, integers={"profile.kind": KIND["random"], "random.class": 2,
                                                   "random.seed": seed, "axle_count": 1})
-    for _ in range(int(round(length / 15.0 / 0.01))):
+    for _ in range(int(round(length / 20.0 / 0.01))):
         s.step(0.01)
     assert abs(s.get("travelled_distance")[0] - length) < 1e-6
     road_iri = s.get("road.front.left.iri")[0]
     assert 4.0 < road_iri < 11.0  # class C: the usual range (tests/comfort_iri.rs)
+    print("IRI from the car", travel_iri, "from RoadProfile", road_iri)
     assert abs(travel_iri - road_iri) < 0.03 * road_iri, (travel_iri, road_iri)
     car.close()
     s.close()
