@@ -159,9 +159,10 @@ impl BuiltIn {
     /// (height, rate V·dh/dx) of every road input at distance `x`, into `out`.
     fn lines_at(&mut self, x: f64, out: &mut [(f64, f64)]) {
         let saved = self.drive.distance;
-        for k in 0..self.slots.len() {
+        let count = self.slots.len();
+        for (k, line) in out.iter_mut().enumerate().take(count) {
             let j = self.jet(self.slots[k].2, x);
-            out[k] = (j.0[0], self.speed * j.0[1]);
+            *line = (j.0[0], self.speed * j.0[1]);
         }
         self.drive.distance = saved;
     }
