@@ -10,6 +10,9 @@
 use crate::comfort::iri::IriMeter;
 use crate::road::Profile;
 
+/// Most profile samples one step may add (10 km of road at the default 50 mm).
+pub const MAX_SAMPLES: f64 = 2e5;
+
 /// The two meters and the index of the next sample.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadIri {
@@ -30,12 +33,20 @@ impl RoadIri {
         })
     }
 
-    /// Feeds every sample up to `distance` (the first axle's) from `profile`.
-    pub fn advance(&mut self, profile: &mut Profile, distance: f64) {
+    /// Feeds every sample up to `distance` (the first axle's) from `profile`; refuses to take
+    /// more than `MAX_SAMPLES` at once (a non-finite or absurdly long step).
+    pub fn advance(&mut self, profile: &mut Profile, distance: f64) -> Result<(), String> {
+        let pending = (distance - self.start) / self.spacing - self.next as f64;
+        if pending.is_nan() || pending >= MAX_SAMPLES {
+            return Err(format!(
+                "the step reaches {distance} m: more than {MAX_SAMPLES} IRI samples of {} m at once; take a shorter communication step",
+                self.spacing
+            ));
+        }
         loop {
             let x = self.start + self.next as f64 * self.spacing;
             if x > distance {
-                return;
+                return Ok(());
             }
             let [left, right] = profile.jets(x);
             self.meters[0].push(left.value());
@@ -93,7 +104,7 @@ mod tests {
     /// IRI [m/km] of the first `length` metres of `profile`, left track, sampled at `dx`.
     fn meter_iri(profile: &mut Profile, length: f64, dx: f64) -> f64 {
         let mut iri = RoadIri::new(0.0, dx).unwrap();
-        iri.advance(profile, length);
+        iri.advance(profile, length).unwrap();
         iri.iri(0)
     }
 
@@ -228,15 +239,19 @@ mod tests {
     fn state_round_trip() {
         let mut road = class_road(RoadClass::B, 9);
         let mut one = RoadIri::new(3.0, 0.05).unwrap();
-        one.advance(&mut road, 400.0);
+        one.advance(&mut road, 400.0).unwrap();
         let mut first = RoadIri::new(3.0, 0.05).unwrap();
-        first.advance(&mut road, 123.4);
+        first.advance(&mut road, 123.4).unwrap();
         let mut saved = Vec::new();
         first.save_into(&mut saved);
         let mut second = RoadIri::new(3.0, 0.05).unwrap();
         second.restore(&saved).unwrap();
-        second.advance(&mut road, 400.0);
+        second.advance(&mut road, 400.0).unwrap();
         assert_eq!(one, second);
+        let e = second.advance(&mut road, f64::INFINITY).unwrap_err();
+        assert!(e.contains("shorter communication step"), "{e}");
+        assert!(second.advance(&mut road, 1e9).is_err());
+        assert_eq!(one, second, "a refused advance changes nothing");
         assert!(second.restore(&saved[..5]).is_err());
         assert!(RoadIri::new(0.0, 0.0).is_err());
     }

@@ -335,7 +335,7 @@ impl Slave for RoadProfileFmu {
         let mut drive = Drive::new(profile(v)?, offsets, track_width);
         drive.distance = v.get(vr::START_DISTANCE);
         let mut iri = RoadIri::new(drive.distance, v.get(vr::IRI_SAMPLE_SPACING))?;
-        iri.advance(&mut drive.profile, drive.distance);
+        iri.advance(&mut drive.profile, drive.distance)?;
         let mut slave = RoadProfileFmu {
             drive,
             axle_count: v.get(vr::AXLE_COUNT) as usize,
@@ -358,7 +358,7 @@ impl Slave for RoadProfileFmu {
         let (speed, acceleration) = Self::speed(inputs);
         self.drive.advance(speed, acceleration, dt)?;
         self.iri
-            .advance(&mut self.drive.profile, self.drive.distance);
+            .advance(&mut self.drive.profile, self.drive.distance)?;
         self.refresh();
         Ok(())
     }
