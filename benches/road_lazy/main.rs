@@ -37,9 +37,8 @@ fn drive(length: f64) -> (f64, f64, f64, usize) {
     for _ in 0..steps {
         drive.advance(speed, 0.0, dt).unwrap();
         for axle in 0..2 {
-            for track in 0..2 {
-                sum += drive.wheel(axle, track).value();
-            }
+            let [left, right] = drive.wheels(axle);
+            sum += left.value() + right.value();
         }
     }
     let seconds = start.elapsed().as_secs_f64();
