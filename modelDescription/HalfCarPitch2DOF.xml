@@ -283,6 +283,7 @@
     <ScalarVariable name="tire.rear.lift_off_margin" valueReference="347" causality="output" variability="continuous" initial="calculated" description="tire.rear.load_min over the static load m_s a/l gravity (rear share, Eq. 26.78): 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -158,6 +158,7 @@
     <ScalarVariable name="suspension.dissipated_energy" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear damper, the dry friction and the tire damping (integrated with the state); 0 in the linear variant">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

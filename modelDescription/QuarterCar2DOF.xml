@@ -205,6 +205,7 @@
     <ScalarVariable name="tire.time_without_contact" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Time spent in the air since the start (tire.unilateral)">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

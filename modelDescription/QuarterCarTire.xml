@@ -151,6 +151,7 @@
     <ScalarVariable name="tire.lift_off_margin" valueReference="306" causality="output" variability="continuous" initial="calculated" description="tire.load_min over the static load (sprung_mass + unsprung_mass + tire.ring_count tire.ring_mass) gravity: 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -161,6 +161,8 @@
     <ScalarVariable name="comfort.roll.crest_factor" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.roll.a_w| over comfort.roll.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- @fragment road_source.xml -->
+    <!-- @fragment road_wheelbase.xml -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::road_iri::RoadIri;
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, Slave, Values};
 use crate::generated::RoadProfile::{vr, DESCRIPTION};
@@ -79,14 +80,16 @@ pub struct RoadProfileFmu {
     axle_count: usize,
     /// Jets (d^k h/dx^k) per axle: [left, right, centre, alpha].
     jets: [[Jet; 4]; MAX_AXLES],
+    /// The IRI of the first axle's tracks so far.
+    iri: RoadIri,
 }
 
 impl RoadProfileFmu {
     fn refresh(&mut self) {
         for axle in 0..MAX_AXLES {
             self.jets[axle] = if axle < self.axle_count {
-                let (left, right) = (self.drive.wheel(axle, 0), self.drive.wheel(axle, 1));
-                let (centre, alpha) = self.drive.axle(axle);
+                let [left, right] = self.drive.wheels(axle);
+                let (centre, alpha) = self.drive.centre_and_slope(left, right);
                 [left, right, centre, alpha]
             } else {
                 [Jet::ZERO; 4]
@@ -126,6 +129,17 @@ impl RoadProfileFmu {
             let d = [self.drive.distance, speed, acceleration, 0.0];
             return Some(d[extra_order.min(3) as usize]);
         }
+        if let Some(track) = [vr::ROAD_FRONT_LEFT_IRI, vr::ROAD_FRONT_RIGHT_IRI]
+            .iter()
+            .position(|&iri| iri == vr)
+        {
+            // a running mean: its time derivatives are not provided (0)
+            return Some(if extra_order == 0 {
+                self.iri.iri(track)
+            } else {
+                0.0
+            });
+        }
         let (source, order) = Self::lookup(vr)?;
         let motion = Motion::from_jet(self.jet(source), speed, acceleration);
         Some(if order + extra_order > 3 {
@@ -136,39 +150,95 @@ impl RoadProfileFmu {
     }
 }
 
-fn spectrum(v: &Values) -> Result<RoadSpectrum, String> {
-    let single = if v.get(vr::RANDOM_EXPLICIT) != 0.0 {
-        RoadSpectrum::single(v.get(vr::RANDOM_C), v.get(vr::RANDOM_N))
+/// Where the profile parameters are, by value reference: RoadProfile's own, or the built-in
+/// road's of the vehicle FMUs (`road_source`), which offer the same choices.
+pub struct ProfileVrs {
+    pub random_explicit: u32,
+    pub random_c: u32,
+    pub random_n: u32,
+    pub random_class: u32,
+    pub random_class_level: u32,
+    pub random_two_slope: u32,
+    pub random_break_frequency: u32,
+    pub random_high_n: u32,
+    pub random_band_low: u32,
+    pub random_band_high: u32,
+    pub random_seed: u32,
+    pub bump_height: u32,
+    pub bump_length: u32,
+    pub bump_position: u32,
+    pub ramp_slope: u32,
+    pub ramp_length: u32,
+    pub ramp_position: u32,
+    pub harmonic_amplitude: u32,
+    pub harmonic_wavelength: u32,
+    pub measured_file: u32,
+    /// The prefix of the parameter names in messages ("" or "road.").
+    pub prefix: &'static str,
+}
+
+/// RoadProfile's profile parameters.
+const OWN: ProfileVrs = ProfileVrs {
+    random_explicit: vr::RANDOM_EXPLICIT,
+    random_c: vr::RANDOM_C,
+    random_n: vr::RANDOM_N,
+    random_class: vr::RANDOM_CLASS,
+    random_class_level: vr::RANDOM_CLASS_LEVEL,
+    random_two_slope: vr::RANDOM_TWO_SLOPE,
+    random_break_frequency: vr::RANDOM_BREAK_FREQUENCY,
+    random_high_n: vr::RANDOM_HIGH_N,
+    random_band_low: vr::RANDOM_BAND_LOW,
+    random_band_high: vr::RANDOM_BAND_HIGH,
+    random_seed: vr::RANDOM_SEED,
+    bump_height: vr::BUMP_HEIGHT,
+    bump_length: vr::BUMP_LENGTH,
+    bump_position: vr::BUMP_POSITION,
+    ramp_slope: vr::RAMP_SLOPE,
+    ramp_length: vr::RAMP_LENGTH,
+    ramp_position: vr::RAMP_POSITION,
+    harmonic_amplitude: vr::HARMONIC_AMPLITUDE,
+    harmonic_wavelength: vr::HARMONIC_WAVELENGTH,
+    measured_file: vr::MEASURED_FILE,
+    prefix: "",
+};
+
+fn spectrum(v: &Values, r: &ProfileVrs) -> Result<RoadSpectrum, String> {
+    let p = r.prefix;
+    let single = if v.get(r.random_explicit) != 0.0 {
+        RoadSpectrum::single(v.get(r.random_c), v.get(r.random_n))
     } else {
         let class = RoadClass::ALL
-            .get(v.get(vr::RANDOM_CLASS) as usize)
-            .ok_or("random.class must be one of A..H")?;
+            .get(v.get(r.random_class) as usize)
+            .ok_or(format!("{p}random.class must be one of A..H"))?;
         let level = [ClassLevel::Lower, ClassLevel::Mean, ClassLevel::Upper]
-            .get(v.get(vr::RANDOM_CLASS_LEVEL) as usize)
-            .ok_or("random.class_level must be lower, mean or upper")?;
+            .get(v.get(r.random_class_level) as usize)
+            .ok_or(format!(
+                "{p}random.class_level must be lower, mean or upper"
+            ))?;
         class.spectrum(*level).ok_or(format!(
             "class {class:?} has no {level:?} bound in Table 26.1 (only B..H have a lower, A..G an upper one)"
         ))?
     };
-    let spectrum = if v.get(vr::RANDOM_TWO_SLOPE) != 0.0 {
+    let spectrum = if v.get(r.random_two_slope) != 0.0 {
         RoadSpectrum::two_slope(
             single.coefficient,
             single.exponent,
-            v.get(vr::RANDOM_BREAK_FREQUENCY),
-            v.get(vr::RANDOM_HIGH_N),
+            v.get(r.random_break_frequency),
+            v.get(r.random_high_n),
         )
     } else {
         single
     };
-    spectrum.validate()?;
+    spectrum.validate().map_err(|e| format!("{p}random: {e}"))?;
     Ok(spectrum)
 }
 
 /// The CSV file named by `measured.file`: an absolute path, or a name in `resources/`.
-fn measured_path(v: &Values) -> Result<PathBuf, String> {
-    let name = v.string(vr::MEASURED_FILE);
+fn measured_path(v: &Values, r: &ProfileVrs) -> Result<PathBuf, String> {
+    let name = v.string(r.measured_file);
+    let p = r.prefix;
     if name.is_empty() {
-        return Err("measured.file is empty: name a CSV file".into());
+        return Err(format!("{p}measured.file is empty: name a CSV file"));
     }
     let path = Path::new(name);
     if path.is_absolute() {
@@ -177,61 +247,72 @@ fn measured_path(v: &Values) -> Result<PathBuf, String> {
     match v.resources() {
         Some(dir) => Ok(dir.join(path)),
         None => Err(format!(
-            "measured.file '{name}' is relative, but the master gave no usable resource location: give an absolute path"
+            "{p}measured.file '{name}' is relative, but the master gave no usable resource location: give an absolute path"
         )),
     }
 }
 
-fn profile(v: &Values) -> Result<Profile, String> {
-    let track_width = v.get(vr::TRACK_WIDTH);
-    Ok(match v.get(vr::PROFILE_KIND) as i64 {
+/// The profile of kind `kind` (0 flat, 1 random, 2 bump, 3 ramp, 4 harmonic, 5 measured) from
+/// the parameters at `r`, on two tracks `track_width` apart.
+pub fn profile_from(
+    v: &Values,
+    r: &ProfileVrs,
+    kind: i64,
+    track_width: f64,
+) -> Result<Profile, String> {
+    let p = r.prefix;
+    Ok(match kind {
         0 => Profile::Flat,
         1 => {
             let spec = RandomRoadSpec {
-                spectrum: spectrum(v)?,
+                spectrum: spectrum(v, r)?,
                 band: SpatialBand {
-                    low: v.get(vr::RANDOM_BAND_LOW),
-                    high: v.get(vr::RANDOM_BAND_HIGH),
+                    low: v.get(r.random_band_low),
+                    high: v.get(r.random_band_high),
                 },
-                seed: v.get(vr::RANDOM_SEED) as u64,
+                seed: v.get(r.random_seed) as u64,
                 track_width,
             };
-            Profile::Random(Box::new(RandomRoad::new(spec)?))
+            let road = RandomRoad::new(spec).map_err(|e| format!("{p}random: {e}"))?;
+            Profile::Random(Box::new(road))
         }
         2 => {
             let bump = Bump {
-                height: v.get(vr::BUMP_HEIGHT),
-                length: v.get(vr::BUMP_LENGTH),
-                position: v.get(vr::BUMP_POSITION),
+                height: v.get(r.bump_height),
+                length: v.get(r.bump_length),
+                position: v.get(r.bump_position),
             };
-            bump.validate()?;
+            bump.validate().map_err(|e| format!("{p}{e}"))?;
             Profile::Bump(bump)
         }
         3 => {
             let ramp = Ramp {
-                slope: v.get(vr::RAMP_SLOPE),
-                length: v.get(vr::RAMP_LENGTH),
-                position: v.get(vr::RAMP_POSITION),
+                slope: v.get(r.ramp_slope),
+                length: v.get(r.ramp_length),
+                position: v.get(r.ramp_position),
                 track_width,
             };
-            ramp.validate()?;
+            ramp.validate().map_err(|e| format!("{p}{e}"))?;
             Profile::Ramp(ramp)
         }
         4 => {
-            let (amplitude, wavelength) = (
-                v.get(vr::HARMONIC_AMPLITUDE),
-                v.get(vr::HARMONIC_WAVELENGTH),
-            );
-            finite("harmonic.amplitude", amplitude)?;
-            positive("harmonic.wavelength", wavelength)?;
+            let (amplitude, wavelength) =
+                (v.get(r.harmonic_amplitude), v.get(r.harmonic_wavelength));
+            finite(&format!("{p}harmonic.amplitude"), amplitude)?;
+            positive(&format!("{p}harmonic.wavelength"), wavelength)?;
             Profile::Harmonic {
                 amplitude,
                 wavelength,
             }
         }
-        5 => Profile::Measured(Box::new(MeasuredProfile::read(&measured_path(v)?)?)),
-        other => return Err(format!("profile.kind {other} is not one of 0..5")),
+        5 => Profile::Measured(Box::new(MeasuredProfile::read(&measured_path(v, r)?)?)),
+        other => return Err(format!("the profile kind {other} is not one of 0..5")),
     })
+}
+
+fn profile(v: &Values) -> Result<Profile, String> {
+    let kind = v.get(vr::PROFILE_KIND) as i64;
+    profile_from(v, &OWN, kind, v.get(vr::TRACK_WIDTH))
 }
 
 impl Slave for RoadProfileFmu {
@@ -253,10 +334,13 @@ impl Slave for RoadProfileFmu {
         let track_width = v.get(vr::TRACK_WIDTH);
         let mut drive = Drive::new(profile(v)?, offsets, track_width);
         drive.distance = v.get(vr::START_DISTANCE);
+        let mut iri = RoadIri::new(drive.distance, v.get(vr::IRI_SAMPLE_SPACING))?;
+        iri.advance(&mut drive.profile, drive.distance)?;
         let mut slave = RoadProfileFmu {
             drive,
             axle_count: v.get(vr::AXLE_COUNT) as usize,
             jets: [[Jet::ZERO; 4]; MAX_AXLES],
+            iri,
         };
         slave.refresh();
         Ok(slave)
@@ -273,6 +357,8 @@ impl Slave for RoadProfileFmu {
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         let (speed, acceleration) = Self::speed(inputs);
         self.drive.advance(speed, acceleration, dt)?;
+        self.iri
+            .advance(&mut self.drive.profile, self.drive.distance)?;
         self.refresh();
         Ok(())
     }
@@ -283,7 +369,13 @@ impl Slave for RoadProfileFmu {
 
     /// The rates V·h' depend on the speed: ∂(V h')/∂V = h'; heights and slopes do not.
     fn partial_derivative(&self, unknown: u32, known: u32, _inputs: &Inputs) -> Option<f64> {
-        if unknown == vr::TRAVELLED_DISTANCE {
+        if [
+            vr::TRAVELLED_DISTANCE,
+            vr::ROAD_FRONT_LEFT_IRI,
+            vr::ROAD_FRONT_RIGHT_IRI,
+        ]
+        .contains(&unknown)
+        {
             return Some(0.0);
         }
         let (source, order) = Self::lookup(unknown)?;
@@ -294,19 +386,24 @@ impl Slave for RoadProfileFmu {
         })
     }
 
+    /// The distance, then the IRI meters.
     fn save_state(&self) -> Vec<f64> {
-        vec![self.drive.distance]
+        let mut out = vec![self.drive.distance];
+        self.iri.save_into(&mut out);
+        out
     }
 
     fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
         match state {
-            [distance] if distance.is_finite() => {
+            [distance, iri @ ..] if distance.is_finite() => {
+                self.iri.restore(iri)?;
                 self.drive.distance = *distance;
                 self.refresh();
                 Ok(())
             }
             _ => Err(format!(
-                "a RoadProfile state is one finite distance, got {state:?}"
+                "a RoadProfile state starts with a finite distance, got {} numbers",
+                state.len()
             )),
         }
     }
