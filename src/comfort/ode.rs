@@ -249,7 +249,8 @@ impl<M: OdeModel> OdeModel for WithComfort<M> {
     }
 
     fn make_consistent(&self, t: f64, x: &mut [f64], road: &Road) {
-        self.model.make_consistent(t, &mut x[..self.model_states], road)
+        self.model
+            .make_consistent(t, &mut x[..self.model_states], road)
     }
 
     fn output(&self, output: Self::Output, t: f64, x: &[f64], road: &Road) -> f64 {

@@ -5,8 +5,8 @@
 //! forged pointer and an instance of another model are refused without reading their memory.
 //!
 //! The lookup is the hot path of every call, so it takes no lock and writes nothing: the first
-//! [`FAST_SLOTS`] instances live in a fixed table of atomics, searched in one cache line (a
-//! window of [`WINDOW`] slots chosen by a hash of the address). Instances that find their window
+//! `FAST_SLOTS` instances live in a fixed table of atomics, searched in one cache line (a
+//! window of `WINDOW` slots chosen by a hash of the address). Instances that find their window
 //! full go to a map behind a lock, searched only when it is not empty. Inserts and removes take
 //! the lock, so they are ordered with each other; a lookup sees an insert that happened before
 //! it (the master got the address from fmi2Instantiate, which synchronises).

@@ -213,7 +213,6 @@ pub mod one_dof {
             Ok(setup)
         }
     }
-
 }
 
 pub mod two_dof {
@@ -311,5 +310,4 @@ pub mod two_dof {
             Ok(setup)
         }
     }
-
 }
