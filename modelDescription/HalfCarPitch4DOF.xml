@@ -313,6 +313,18 @@
     <ScalarVariable name="tire.rear.lift_off_margin" valueReference="347" causality="output" variability="continuous" initial="calculated" description="tire.rear.load_min over the static load (m_s a/l + rear_unsprung_mass) gravity (Eq. 26.78): 1 no dynamic load, 0 lift-off; 0 while comfort.enabled is false">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.travel_max_jounce" valueReference="348" causality="output" variability="continuous" initial="calculated" description="Largest suspension.front.deflection in jounce since the start, max(0, max deflection), located on the exact solution inside each step; 0 while comfort.enabled is false">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.travel_max_rebound" valueReference="349" causality="output" variability="continuous" initial="calculated" description="Largest suspension travel of the front axle in rebound since the start, max(0, -min suspension.front.deflection); 0 while comfort.enabled is false">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.travel_max_jounce" valueReference="350" causality="output" variability="continuous" initial="calculated" description="Largest suspension.rear.deflection in jounce since the start, max(0, max deflection), located on the exact solution inside each step; 0 while comfort.enabled is false">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.travel_max_rebound" valueReference="351" causality="output" variability="continuous" initial="calculated" description="Largest suspension travel of the rear axle in rebound since the start, max(0, -min suspension.rear.deflection); 0 while comfort.enabled is false">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
     <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
@@ -372,6 +384,10 @@
       <Unknown name="tire.rear.force_rms_ratio" dependencies=""/>
       <Unknown name="tire.rear.load_min" dependencies=""/>
       <Unknown name="tire.rear.lift_off_margin" dependencies=""/>
+      <Unknown name="suspension.front.travel_max_jounce" dependencies=""/>
+      <Unknown name="suspension.front.travel_max_rebound" dependencies=""/>
+      <Unknown name="suspension.rear.travel_max_jounce" dependencies=""/>
+      <Unknown name="suspension.rear.travel_max_rebound" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

@@ -331,3 +331,25 @@ def test_reset_clears_the_accumulators(model):
     finally:
         slave.close()
     assert np.array_equal(again, expected)
+
+
+@pytest.mark.parametrize("model", ["QuarterCar2DOF", "HalfCarPitch2DOF", "HalfCarPitch4DOF"])
+def test_travel_maxima_against_the_sampled_deflection(model):
+    """suspension[.axle].travel_max_jounce / _rebound are the largest deflection either way,
+    located on the exact solution: at least the largest sampled value and within 1e-3 relative
+    of it (samples 0.1 ms apart along a road that bends every 10 ms)."""
+    slave = started(model)
+    axles = ["suspension"] if model.startswith("Quarter") else ["suspension.front", "suspension.rear"]
+    try:
+        names = [f"{a}.travel_max_{w}" for a in axles for w in ("jounce", "rebound")]
+        values, samples = drive(slave, model, 1e-4, 0, 10_000, names,
+                                record=[f"{a}.deflection" for a in axles])
+    finally:
+        slave.close()
+    got = dict(zip(names, values))
+    for j, axle in enumerate(axles):
+        for way, sampled in (("jounce", samples[:, j].max()), ("rebound", -samples[:, j].min())):
+            located = got[f"{axle}.travel_max_{way}"]
+            assert sampled > 0, (axle, way)
+            assert located >= sampled * (1 - 1e-12), (axle, way, located, sampled)
+            assert located <= sampled * (1 + 1e-3), (axle, way, located, sampled)

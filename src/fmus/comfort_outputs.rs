@@ -51,13 +51,15 @@ macro_rules! quarter_car_comfort {
 /// The half cars' comfort outputs (issue 10) from the generated `vr` module of either half car:
 /// W_k on the heave acceleration (and W_f, MSDV) and at the seat (`seat.position`), W_e on the
 /// pitch acceleration, and the dynamic tire load of each axle against its static load
-/// (`loads`: front, rear).
+/// (`loads`: front, rear), and the largest jounce and rebound of each suspension (`deflections`).
 macro_rules! half_car_comfort {
-    ($vr:ident, $values:expr, $car:ident, $seat:expr, $tires:expr, $loads:expr $(,)?) => {{
+    ($vr:ident, $values:expr, $car:ident, $seat:expr, $tires:expr, $loads:expr,
+     $deflections:expr $(,)?) => {{
         use crate::comfort::Weighting;
         use crate::fmus::comfort_outputs::{ComfortSpec, Figure};
         let (heave, [front, rear], [front_load, rear_load]) =
             ($car::heave_acceleration(), $tires, $loads);
+        let [front_deflection, rear_deflection] = $deflections;
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
             ..ComfortSpec::default()
@@ -104,6 +106,12 @@ macro_rules! half_car_comfort {
             $vr::TIRE_REAR_LIFT_OFF_MARGIN,
             Figure::LiftOffMargin(rear_load),
         )
+        .channel(front_deflection, None)
+        .figure($vr::SUSPENSION_FRONT_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
+        .figure($vr::SUSPENSION_FRONT_TRAVEL_MAX_REBOUND, Figure::MaxNegative)
+        .channel(rear_deflection, None)
+        .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
+        .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_REBOUND, Figure::MaxNegative)
     }};
 }
 

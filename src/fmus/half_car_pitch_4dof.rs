@@ -57,7 +57,16 @@ impl LinearBinding for HalfCarPitch4DofFmu {
             (summary.rear_mass_share + p.rear_unsprung_mass) * p.gravity,
         ];
         let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
-        let spec = half_car_comfort!(vr, v, HalfCar4Dof, car.seat_position, tires, loads);
+        let deflections = [car.suspension_deflection(FRONT), car.suspension_deflection(REAR)];
+        let spec = half_car_comfort!(
+            vr,
+            v,
+            HalfCar4Dof,
+            car.seat_position,
+            tires,
+            loads,
+            deflections,
+        );
         let setup = LinearSetup::new(system)
             .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
