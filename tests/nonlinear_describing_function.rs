@@ -5,7 +5,8 @@
 //! sets the chord of each 0.1 ms step: input error ~ (ω dt)²/6 ≤ 3e-6 at 5 Hz).
 //!
 //! - μ = 0 on the nonlinear path: the describing function is the linear response, and the FMU's
-//!   first harmonic equals it to 2e-5 (integration at rtol 1e-10 plus the chord).
+//!   first harmonic equals it to 5e-6 (integration at rtol 1e-10 plus the chord; seen: 8e-9 at
+//!   0.5 Hz to 5e-7 at 4 Hz).
 //! - μ = 0.3846 (Fig. 26.41a): the first harmonic is an approximation; against an exact
 //!   event-located integration its amplitude error was ≤ 1.1 %, the full complex harmonic's
 //!   ≤ 2.5 % and the centre's ≤ 2.9 % (tests/analysis_describing_function.rs). Bounds here: 2 %,
@@ -30,10 +31,17 @@ const DT: f64 = 1e-4;
 fn fmu_first_harmonic(mu: f64, f: f64) -> (Complex, f64) {
     let import = common::import("QuarterCar1DOF");
     let vr = |name| common::vr(&import, name);
-    let mut car = import.instantiate_cs("df", false, false).expect("instantiate");
+    let mut car = import
+        .instantiate_cs("df", false, false)
+        .expect("instantiate");
     car.setup_experiment(Some(1e-10), 0.0, None).expect("setup");
     car.set_integer(&[vr("damper.kind")], &[1]).expect("kind");
-    let names = ["sprung_mass", "spring_stiffness", "damping_coefficient", "damper.asymmetry"];
+    let names = [
+        "sprung_mass",
+        "spring_stiffness",
+        "damping_coefficient",
+        "damper.asymmetry",
+    ];
     let values = [SPRUNG_MASS, SPRING_STIFFNESS, DAMPING, mu];
     let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
     car.set_real(&vrs, &values).expect("parameters");
@@ -80,7 +88,11 @@ fn without_asymmetry_the_fmu_steady_state_is_the_describing_function() {
         let expected = describing(0.0).first_harmonic(H0, f).unwrap();
         let (x, z0) = fmu_first_harmonic(0.0, f);
         let error = (x - expected.body).norm() / expected.body.norm();
-        assert!(error < 2e-5, "{f} Hz: FMU {x} against {} ({error:e})", expected.body);
+        assert!(
+            error < 5e-6,
+            "{f} Hz: FMU {x} against {} ({error:e})",
+            expected.body
+        );
         assert!(z0.abs() < 2e-5 * H0, "{f} Hz: centre {z0}");
     }
 }
@@ -93,10 +105,22 @@ fn bilinear_damper_steady_state_agrees_with_the_first_harmonic() {
         let (x, z0) = fmu_first_harmonic(mu, f);
         let amplitude = (x.norm() - df.body.norm()).abs() / df.body.norm();
         let harmonic = (x - df.body).norm() / df.body.norm();
-        assert!(amplitude < 0.02, "{f} Hz: |X| {} against {} ({amplitude:e})", x.norm(), df.body.norm());
-        assert!(harmonic < 0.04, "{f} Hz: X {x} against {} ({harmonic:e})", df.body);
+        assert!(
+            amplitude < 0.02,
+            "{f} Hz: |X| {} against {} ({amplitude:e})",
+            x.norm(),
+            df.body.norm()
+        );
+        assert!(
+            harmonic < 0.04,
+            "{f} Hz: X {x} against {} ({harmonic:e})",
+            df.body
+        );
         let shift = df.extension_offset;
-        assert!(shift != 0.0, "{f} Hz: the asymmetric damper shifts the centre (Eq. 26.143)");
+        assert!(
+            shift != 0.0,
+            "{f} Hz: the asymmetric damper shifts the centre (Eq. 26.143)"
+        );
         assert!(
             (z0 - shift).abs() < 0.05 * shift.abs(),
             "{f} Hz: centre {z0} against {shift}"

@@ -108,7 +108,10 @@ macro_rules! half_car_comfort {
         )
         .channel(front_deflection, None)
         .figure($vr::SUSPENSION_FRONT_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
-        .figure($vr::SUSPENSION_FRONT_TRAVEL_MAX_REBOUND, Figure::MaxNegative)
+        .figure(
+            $vr::SUSPENSION_FRONT_TRAVEL_MAX_REBOUND,
+            Figure::MaxNegative,
+        )
         .channel(rear_deflection, None)
         .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
         .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_REBOUND, Figure::MaxNegative)

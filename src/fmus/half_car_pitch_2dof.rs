@@ -50,7 +50,10 @@ impl LinearBinding for HalfCarPitch2DofFmu {
         // Static axle loads: the sprung-mass shares m_s b/l, m_s a/l (Eq. 26.78) times g.
         let loads = [summary.front_mass_share, summary.rear_mass_share].map(|m| m * p.gravity);
         let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
-        let deflections = [car.suspension_deflection(FRONT), car.suspension_deflection(REAR)];
+        let deflections = [
+            car.suspension_deflection(FRONT),
+            car.suspension_deflection(REAR),
+        ];
         let spec = half_car_comfort!(
             vr,
             v,

@@ -57,7 +57,10 @@ impl LinearBinding for HalfCarPitch4DofFmu {
             (summary.rear_mass_share + p.rear_unsprung_mass) * p.gravity,
         ];
         let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
-        let deflections = [car.suspension_deflection(FRONT), car.suspension_deflection(REAR)];
+        let deflections = [
+            car.suspension_deflection(FRONT),
+            car.suspension_deflection(REAR),
+        ];
         let spec = half_car_comfort!(
             vr,
             v,
