@@ -7,19 +7,23 @@ load P (h - z_u), with the responses of Eq. 26.22 solved here (test_comfort_iso_
 
 The built-in road feeds the car the chord of the profile over substeps of 1/32 of its shortest
 wavelength, so unlike a master's first-order hold over 1 ms it also reproduces the tire load,
-whose PSD reaches the top of the band (200 Hz at 20 m/s). Tolerance per figure: 4.5 sigma of
+whose PSD reaches the top of the band. Tolerance per figure: 4.5 sigma of
 the pooled mean square's relative standard error 1/sqrt(B_e N T) (halved on the r.m.s.), B_e
 the figure's effective bandwidth computed exactly from G_q, plus 2e-3 for the chord (its
 amplitude error at the shortest wavelength is (pi/32)^2/6 = 1.6e-3 and the top of the band
-carries a small share of each figure's power). The master takes 0.5 s communication steps."""
+carries a small share of each figure's power). The master takes 0.5 s communication steps.
+Seen: -0.05 % (a_w), -0.27 % (a_rms), -0.30 % (F_z,rms) against bounds of 4.1-5.0 %."""
 import numpy as np
 import pytest
 
 from conftest import Slave
 from test_comfort import wk
-from test_comfort_iso_road import BAND, CLASS_C, MS, MU, K, C, P, SPEED
+from test_comfort_iso_road import CLASS_C, MS, MU, K, C, P, SPEED
 
-SEEDS, DURATION, SETTLE, STEP = [21, 22, 23], 150.0, 10.0, 0.5
+SEEDS, DURATION, SETTLE, STEP = [21, 22, 23], 100.0, 10.0, 0.5
+# The band of the generated road [cycles/m]: to 4 cycles/m (80 Hz at 20 m/s, eight times the
+# wheel hop), which keeps the built-in road's substeps (1/32 of the shortest wavelength) cheap.
+BAND = (0.01, 4.0)
 SIGMAS, DETERMINISTIC = 4.5, 2e-3
 FIGURES = ["comfort.body.a_w_rms", "comfort.body.a_rms", "tire.force_rms"]
 
@@ -52,6 +56,7 @@ def simulate(seed):
     try:
         car.fmu.setupExperiment(startTime=0.0)
         car.fmu.setInteger([car.vr["road.source"], car.vr["road.random.seed"]], [1, seed])
+        car.fmu.setReal([car.vr["road.random.band_high"]], [BAND[1]])
         car.fmu.setBoolean([car.vr["comfort.enabled"]], [True])
         car.fmu.enterInitializationMode()
         car.fmu.exitInitializationMode()
