@@ -63,6 +63,7 @@ fn a_second_and_third_platform_are_merged_into_the_archive() {
             "documentation/licenses/LICENSE-MIT.txt",
             "model.png",
             "modelDescription.xml",
+            "resources/example_damper.csv",
         ]
     );
     assert_eq!(after["binaries/win64/QuarterCar2DOF.dll"], win);
