@@ -200,13 +200,22 @@ COMFORT_FIGURES = [
 ]
 
 
+# Maxima and minima on the integrated path are trackers of the integrated solution (their
+# switch is integrated to first order, comfort::ode: ~1e-5 relative); the exact path locates
+# them by Newton on the exact solution.
+TRACKED_FIGURES = ("mtvv", "crest_factor", "travel_max_jounce", "travel_max_rebound", "load_min",
+                   "lift_off_margin")
+TRACKED = 3e-5
+
+
 @pytest.mark.parametrize("model", ["QuarterCar1DOF", "QuarterCar2DOF"])
 def test_comfort_figures_of_the_nonlinear_path_equal_the_exact_ones(model):
     """comfort.enabled with a nonlinearity: the ISO 2631-1 filters and accumulators are
     integrated with the car (crate::comfort::ode). A bump stop whose clearance is never reached
     switches to the integrated path without changing the physics, so every figure must equal
     the exact step's (Van Loan integrals, located maxima) to the tolerance of the integration:
-    1e-6 relative to the figure's scale over a bump and its decay, with rtol 1e-10."""
+    1e-6 relative to the figure's scale for the integrals, TRACKED for the tracked extremes,
+    at every communication point of a bump and its decay (the start included), rtol 1e-10."""
     t, h = bump_knots(1.0)
     starts = {"body.z": 0.01, "body.v": -0.05}
     inert_stop = {"bump_stop.clearance": 10.0, "bump_stop.stiffness": 1e6}
@@ -216,8 +225,10 @@ def test_comfort_figures_of_the_nonlinear_path_equal_the_exact_ones(model):
     assert np.max(np.abs(exact[-1])) > 0.0
     scale = np.maximum(np.max(np.abs(exact), axis=0), 1e-12)
     error = np.max(np.abs(integrated - exact), axis=0) / scale
-    worst = int(np.argmax(error))
-    assert error[worst] < 1e-6, (COMFORT_FIGURES[worst], error[worst])
+    bound = np.array([TRACKED if name.endswith(TRACKED_FIGURES) else 1e-6
+                      for name in COMFORT_FIGURES])
+    worst = int(np.argmax(error / bound))
+    assert error[worst] < bound[worst], (COMFORT_FIGURES[worst], error[worst])
 
 
 def test_step_budget_exhausted_is_a_discard_at_the_last_successful_time():

@@ -37,6 +37,7 @@ import sys
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
 from scipy.signal import welch
 
 from conftest import FMU_DIR, ROOT, fmu_path
@@ -150,7 +151,11 @@ def test_comfort_figures(case):
     assert np.array_equal(df["a_rms"], df[f"rms[{comfort}]"])
     if model == "QuarterCar2DOF":
         assert np.array_equal(df["a_w_rms"], df["rms[comfort.body.a_w]"])
-        static = (250.0 + 25.0) * 9.80665  # Example 26.3's masses on the tire, standard gravity
+        # Example 26.3's masses on the tire times the FMU's own `gravity` parameter (its start)
+        gravity = next(float(v.start) for v in read_model_description(str(fmu_path(model)))
+                       .modelVariables if v.name == "gravity")
+        assert gravity == pytest.approx(9.81)
+        static = (250.0 + 25.0) * gravity
         ratio = df["rms[tire.force]"] / static
         assert np.allclose(df["load_ratio[tire.force]"], ratio, rtol=1e-15, atol=0)
     else:

@@ -82,23 +82,19 @@ impl Figure {
 
     /// Figure of the accumulators `c` after `time` (as [`Figure::value`]).
     pub fn value_of(self, time: f64, c: &ChannelStatistics, signal: impl FnOnce() -> f64) -> f64 {
-        let min_total = |load: f64| match c.min.is_finite() {
-            true => load + c.min,
-            false => load,
-        };
         match self {
             Figure::Signal => signal(),
             Figure::Rms => c.rms(time),
             Figure::Mtvv => c.mtvv(),
             Figure::Vdv => c.vdv(),
             Figure::AbsIntegral => c.abs_integral,
-            Figure::MaxPositive => c.max.max(0.0),
-            Figure::MaxNegative => (-c.min).max(0.0),
+            Figure::MaxPositive => seeded(c.max, signal).max(0.0),
+            Figure::MaxNegative => (-seeded(c.min, signal)).max(0.0),
             Figure::CrestFactor => c.crest_factor(time),
             Figure::Msdv => c.msdv(),
             Figure::RmsRatio(load) if load > 0.0 => c.rms(time) / load,
-            Figure::MinTotal(load) => min_total(load),
-            Figure::LiftOffMargin(load) if load > 0.0 => min_total(load) / load,
+            Figure::MinTotal(load) => load + seeded(c.min, signal),
+            Figure::LiftOffMargin(load) if load > 0.0 => (load + seeded(c.min, signal)) / load,
             Figure::RmsRatio(_) | Figure::LiftOffMargin(_) => 0.0,
         }
     }
@@ -116,19 +112,32 @@ impl Figure {
     }
 }
 
+/// An extreme so far, or before the first step (none yet: ±∞) the signal now: the start is part
+/// of "since the start", as an integrated run's trackers are seeded with it.
+fn seeded(extreme: f64, signal: impl FnOnce() -> f64) -> f64 {
+    match extreme.is_finite() {
+        true => extreme,
+        false => signal(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     /// A tire load channel: ∫F² = 4·10⁴ N²s over 1 s (r.m.s. 200 N), min −3000 N, on a static
     /// load of 2500 N: ratio 0.08, minimum total −500 N, margin −0.2; a zero static load gives
-    /// 0 ratios; before any step the minimum is the static load itself.
+    /// 0 ratios; before any step the extremes are the signal now (a dynamic load of −500 N:
+    /// minimum total 2000 N, margin 0.8; travel 0.02 m either way).
     #[test]
     fn load_figures() {
         let mut s = Statistics::new(1);
         let none = || f64::NAN;
-        assert_eq!(Figure::MinTotal(2500.0).value(&s, 0, none), 2500.0);
-        assert_eq!(Figure::LiftOffMargin(2500.0).value(&s, 0, none), 1.0);
+        assert_eq!(Figure::MinTotal(2500.0).value(&s, 0, || -500.0), 2000.0);
+        assert_eq!(Figure::LiftOffMargin(2500.0).value(&s, 0, || -500.0), 0.8);
+        assert_eq!(Figure::MaxPositive.value(&s, 0, || 0.02), 0.02);
+        assert_eq!(Figure::MaxNegative.value(&s, 0, || -0.02), 0.02);
+        assert_eq!(Figure::MaxNegative.value(&s, 0, || 0.02), 0.0);
         s.time = 1.0;
         s.channels[0].square_integral = 4e4;
         s.channels[0].min = -3000.0;
