@@ -17,8 +17,10 @@
 //!   stiffness of 1/τ_c only while it does). Only the trackers a figure needs run (else their
 //!   derivative is 0), likewise ∫|a|.
 //! - Jumps: a signal that jumps at a communication point (a road rate through a damper, not
-//!   filtered) is tracked from its value after the jump: the integrator sees no jump. Weighted
-//!   signals (every filter here is strictly proper) are continuous.
+//!   filtered) is tracked from its value after the jump: the integrator sees no jump. Models
+//!   with switching (the nonlinear quarter cars) call `make_consistent` there, which takes the
+//!   new value into the extremes; smooth models (the roll models) do not (their extremes miss a
+//!   jump's first value). Weighted signals (every filter here is strictly proper) are continuous.
 //!
 //! The error norm of the integrator is the r.m.s. over every state: the appended states dilute
 //! the model's share (the model's own states are integrated slightly less tightly than without
@@ -248,9 +250,19 @@ impl<M: OdeModel> OdeModel for WithComfort<M> {
         self.model.switch(i, t, &mut x[..self.model_states], road)
     }
 
+    /// Also, at a communication point, where a signal may jump (module documentation), the
+    /// extremes take in the signal's new value, as the exact path's do.
     fn make_consistent(&self, t: f64, x: &mut [f64], road: &Road) {
         self.model
-            .make_consistent(t, &mut x[..self.model_states], road)
+            .make_consistent(t, &mut x[..self.model_states], road);
+        for k in 0..self.channels.len() {
+            if self.channels[k].needs.extremes {
+                let a = self.signal(k, t, x, road);
+                let base = self.accumulators + ACCUMULATORS * k;
+                x[base + 4] = x[base + 4].max(a);
+                x[base + 5] = x[base + 5].min(a);
+            }
+        }
     }
 
     fn output(&self, output: Self::Output, t: f64, x: &[f64], road: &Road) -> f64 {
