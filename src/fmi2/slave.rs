@@ -28,6 +28,22 @@ impl Values<'_> {
         self.resources
     }
 
+    /// Where the file named `name` by String parameter `variable` is: an absolute path as it
+    /// is, a relative one in the FMU's `resources/` folder (refused without a usable resource
+    /// location).
+    pub fn resource_file(&self, name: &str, variable: &str) -> Result<std::path::PathBuf, String> {
+        let path = std::path::Path::new(name);
+        if path.is_absolute() {
+            return Ok(path.to_path_buf());
+        }
+        match self.resources {
+            Some(dir) => Ok(dir.join(path)),
+            None => Err(format!(
+                "{variable} '{name}' is relative, but the master gave no usable resource location: give an absolute path"
+            )),
+        }
+    }
+
     /// Current value of variable `vr` (Integer and Boolean as f64). Panics on an unknown `vr`,
     /// which is a bug in the model binding, never a master's input.
     pub fn get(&self, vr: u32) -> f64 {

@@ -4,7 +4,7 @@
 //! [`two_dof::QuarterCar2DofNonlinear`]); with all of them off ([`one_dof::AllLinear`],
 //! [`two_dof::AllLinear`]) the linear bindings step exactly, bit for bit as before.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use super::comfort_outputs::quarter_car_comfort;
 use super::either_slave::Choice;
@@ -107,27 +107,19 @@ fn table_path(v: &Values, vr: u32) -> Result<PathBuf, String> {
     if name.is_empty() {
         return Err("damper.table is empty: name a CSV file (damper.kind = 3)".into());
     }
-    let path = Path::new(name);
-    if path.is_absolute() {
-        return Ok(path.to_path_buf());
-    }
-    match v.resources() {
-        Some(dir) => Ok(dir.join(path)),
-        None => Err(format!(
-            "damper.table '{name}' is relative, but the master gave no usable resource location: give an absolute path"
-        )),
-    }
+    v.resource_file(name, "damper.table")
 }
 
 /// The nonlinear car with the comfort channels of `spec` (issue 10: the filters and
 /// accumulators integrated with the car, `crate::comfort::ode`), its initial state from the car's
-/// `x0`, and the outputs of the figures.
+/// `x0`, the outputs of the figures and the linear variant's calculated parameters.
 fn with_comfort(
     car: NonlinearQuarterCar,
     x0: &[f64],
     road: &Road,
     spec: &ComfortSpec<O>,
     outputs: &[(u32, O)],
+    calculated: &[(u32, f64)],
 ) -> OdeSetup<WithComfort<NonlinearQuarterCar>> {
     let model = WithComfort::new(car, spec);
     let x0 = model.initial_state(x0, road);
@@ -137,6 +129,9 @@ fn with_comfort(
     }
     for (vr, k, figure) in &spec.figures {
         setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
+    }
+    for (vr, value) in calculated {
+        setup = setup.calculated(*vr, *value);
     }
     setup
 }
@@ -206,11 +201,8 @@ pub mod one_dof {
                 (vr::FRICTION_STICKING, O::Sticking),
                 (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
             ];
-            let mut setup = with_comfort(car, &x0, &road, &spec, &outputs);
-            for (vr, value) in linear.calculated_values() {
-                setup = setup.calculated(*vr, *value);
-            }
-            Ok(setup)
+            let calculated = linear.calculated_values();
+            Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
         }
     }
 }
@@ -303,11 +295,8 @@ pub mod two_dof {
                 (vr::TIRE_AIRBORNE, O::Airborne),
                 (vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE)),
             ];
-            let mut setup = with_comfort(car, &x0, &road, &spec, &outputs);
-            for (vr, value) in linear.calculated_values() {
-                setup = setup.calculated(*vr, *value);
-            }
-            Ok(setup)
+            let calculated = linear.calculated_values();
+            Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
         }
     }
 }

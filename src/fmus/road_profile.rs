@@ -2,7 +2,7 @@
 //! speed is an input, from `crate::road`. Its outputs are not states of a linear system: the
 //! only state is the travelled distance; every output is a function of it (and of the speed).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use super::road_iri::RoadIri;
 use crate::fmi2::description::ModelDescription;
@@ -240,16 +240,7 @@ fn measured_path(v: &Values, r: &ProfileVrs) -> Result<PathBuf, String> {
     if name.is_empty() {
         return Err(format!("{p}measured.file is empty: name a CSV file"));
     }
-    let path = Path::new(name);
-    if path.is_absolute() {
-        return Ok(path.to_path_buf());
-    }
-    match v.resources() {
-        Some(dir) => Ok(dir.join(path)),
-        None => Err(format!(
-            "{p}measured.file '{name}' is relative, but the master gave no usable resource location: give an absolute path"
-        )),
-    }
+    v.resource_file(name, &format!("{p}measured.file"))
 }
 
 /// The profile of kind `kind` (0 flat, 1 random, 2 bump, 3 ramp, 4 harmonic, 5 measured) from
