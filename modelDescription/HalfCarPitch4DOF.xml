@@ -160,6 +160,117 @@
     <ScalarVariable name="tire.rear.force" valueReference="59" causality="output" variability="continuous" initial="calculated" description="2 P_2 (h_B - Z_2) + 2 c_p2 (dh_B/dt - dZ_2/dt): dynamic load of the two rear tires, positive in compression">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <ScalarVariable name="damper.front.kind" valueReference="200" causality="parameter" variability="fixed" description="Shock-absorber characteristic of the front axle (section 26.7.1; issue 11): 0 linear (front.damping_coefficient, the exact linear step), 1 bilinear Eq. 26.131 with damper.front.asymmetry, 2 the nonlinear second absorber of Fig. 26.41 (Eq. 26.130: front.damping_coefficient, damper.front.sqrt_force, damper.front.linear_deviation, damper.front.blow_off_velocity), 3 the measured table damper.front.table. Any value but 0, and any other nonlinear element, integrates with event location at the tolerance of fmi2SetupExperiment (an Integer, not an Enumeration: libcosim ignores Enumeration variables)">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.front.asymmetry" valueReference="201" causality="parameter" variability="fixed" description="mu_1: asymmetry of the front bilinear damper, Eq. 26.131 (errata for Eq. 26.153: stiffer in rebound): c_1 (1 - mu_1) in jounce, c_1 (1 + mu_1) in rebound; jounce at 80 % of rebound is mu = 1/9; Fig. 26.41a: 0.3846, Example 26.13: 0.65">
+      <Real unit="1" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.front.sqrt_force" valueReference="202" causality="parameter" variability="fixed" description="a: square-root term of the Fig. 26.41 second absorber on the front axle, a sqrt(|v| / (1 m/s)) in rebound (Eq. 26.130: f_o + f_e = 2 a sqrt|v| in rebound; Fig. 26.41: 268.6 N)">
+      <Real unit="N" min="0" max="1e6" start="268.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.front.linear_deviation" valueReference="203" causality="parameter" variability="fixed" description="b: linear deviation of the Fig. 26.41 second absorber on the front axle: the jounce slope is front.damping_coefficient - 2 b (Eq. 26.130; Fig. 26.41: 350 Ns/m with c = 1000 Ns/m)">
+      <Real unit="N.s/m" min="0" max="1e7" start="350"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.front.blow_off_velocity" valueReference="204" causality="parameter" variability="fixed" description="v_b: below it the square-root term of the front Fig. 26.41 absorber is the chord a |v| / sqrt(v_b (1 m/s)) (bleed orifice before the valve opens; continuous at v_b); 0: the chapter's pure square root">
+      <Real unit="m/s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.front.table" valueReference="205" causality="parameter" variability="fixed" description="Measured characteristic of the front damper (damper.front.kind = 3): CSV of velocity [m/s] (positive in jounce) and force [N] (positive in compression) at the damper, a file in the FMU's resources/ or an absolute path; velocities increasing, forces not decreasing, force 0 at rest; linear interpolation (continuous F), checked at fmi2ExitInitializationMode (errors name the file and line); empty: none">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.front.force" valueReference="206" causality="parameter" variability="fixed" description="F_f1: dry (Coulomb) friction of the front suspension at the wheel, Example 26.13 (60 N): sticks while the spring, damper and stops need less than F_f1, slips otherwise; 0: none">
+      <Real unit="N" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.front.clearance" valueReference="207" causality="parameter" variability="fixed" description="Jounce travel (suspension.front.deflection) at which the front bump stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.front.stiffness" valueReference="208" causality="parameter" variability="fixed" description="k_b: progressive front bump stop, force k_b e^2 beyond the clearance e (no jump of stiffness at contact); 0: no bump stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.front.clearance" valueReference="209" causality="parameter" variability="fixed" description="Rebound travel (-suspension.front.deflection) at which the front rebound stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.front.stiffness" valueReference="210" causality="parameter" variability="fixed" description="k_r: progressive front rebound stop, force k_r e^2 beyond the clearance e; 0: no rebound stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.unilateral" valueReference="211" causality="parameter" variability="fixed" description="The front tires push but never pull (issue 11): total force (m_s b/l + front.unsprung_mass) gravity + tire.front.force, the wheel leaves the road when it would be negative and lands again; gravity enters only then. False: the chapter's linear tire">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.kind" valueReference="212" causality="parameter" variability="fixed" description="Shock-absorber characteristic of the rear axle (section 26.7.1; issue 11): 0 linear (rear.damping_coefficient, the exact linear step), 1 bilinear Eq. 26.131 with damper.rear.asymmetry, 2 the nonlinear second absorber of Fig. 26.41 (Eq. 26.130: rear.damping_coefficient, damper.rear.sqrt_force, damper.rear.linear_deviation, damper.rear.blow_off_velocity), 3 the measured table damper.rear.table. Any value but 0, and any other nonlinear element, integrates with event location at the tolerance of fmi2SetupExperiment (an Integer, not an Enumeration: libcosim ignores Enumeration variables)">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.asymmetry" valueReference="213" causality="parameter" variability="fixed" description="mu_2: asymmetry of the rear bilinear damper, Eq. 26.131 (errata for Eq. 26.153: stiffer in rebound): c_2 (1 - mu_2) in jounce, c_2 (1 + mu_2) in rebound; jounce at 80 % of rebound is mu = 1/9; Fig. 26.41a: 0.3846, Example 26.13: 0.65">
+      <Real unit="1" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.sqrt_force" valueReference="214" causality="parameter" variability="fixed" description="a: square-root term of the Fig. 26.41 second absorber on the rear axle, a sqrt(|v| / (1 m/s)) in rebound (Eq. 26.130: f_o + f_e = 2 a sqrt|v| in rebound; Fig. 26.41: 268.6 N)">
+      <Real unit="N" min="0" max="1e6" start="268.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.linear_deviation" valueReference="215" causality="parameter" variability="fixed" description="b: linear deviation of the Fig. 26.41 second absorber on the rear axle: the jounce slope is rear.damping_coefficient - 2 b (Eq. 26.130; Fig. 26.41: 350 Ns/m with c = 1000 Ns/m)">
+      <Real unit="N.s/m" min="0" max="1e7" start="350"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.blow_off_velocity" valueReference="216" causality="parameter" variability="fixed" description="v_b: below it the square-root term of the rear Fig. 26.41 absorber is the chord a |v| / sqrt(v_b (1 m/s)) (bleed orifice before the valve opens; continuous at v_b); 0: the chapter's pure square root">
+      <Real unit="m/s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damper.rear.table" valueReference="217" causality="parameter" variability="fixed" description="Measured characteristic of the rear damper (damper.rear.kind = 3): CSV of velocity [m/s] (positive in jounce) and force [N] (positive in compression) at the damper, a file in the FMU's resources/ or an absolute path; velocities increasing, forces not decreasing, force 0 at rest; linear interpolation (continuous F), checked at fmi2ExitInitializationMode (errors name the file and line); empty: none">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.rear.force" valueReference="218" causality="parameter" variability="fixed" description="F_f2: dry (Coulomb) friction of the rear suspension at the wheel, Example 26.13 (60 N): sticks while the spring, damper and stops need less than F_f2, slips otherwise; 0: none">
+      <Real unit="N" min="0" max="1e6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.rear.clearance" valueReference="219" causality="parameter" variability="fixed" description="Jounce travel (suspension.rear.deflection) at which the rear bump stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_stop.rear.stiffness" valueReference="220" causality="parameter" variability="fixed" description="k_b: progressive rear bump stop, force k_b e^2 beyond the clearance e (no jump of stiffness at contact); 0: no bump stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.rear.clearance" valueReference="221" causality="parameter" variability="fixed" description="Rebound travel (-suspension.rear.deflection) at which the rear rebound stop starts to act">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_stop.rear.stiffness" valueReference="222" causality="parameter" variability="fixed" description="k_r: progressive rear rebound stop, force k_r e^2 beyond the clearance e; 0: no rebound stop">
+      <Real unit="N/m2" min="0" max="1e12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.unilateral" valueReference="223" causality="parameter" variability="fixed" description="The rear tires push but never pull (issue 11): total force (m_s a/l + rear.unsprung_mass) gravity + tire.rear.force, the wheel leaves the road when it would be negative and lands again; gravity enters only then. False: the chapter's linear tire">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.stop_force" valueReference="230" causality="output" variability="continuous" initial="calculated" description="Force of the front bump (positive) and rebound (negative) stops at the wheel; 0 in the linear variant">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.friction_force" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Dry friction force of the front suspension at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking (both axles' holding forces solved together); 0 in the linear variant">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.front.sticking" valueReference="232" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the front suspension (stick), else 0 (always 0 without friction.front.force)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.total_force" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Total vertical load of the two front tires, the static load (m_s b/l + front.unsprung_mass) gravity (Eq. 26.78) plus tire.front.force: 0 in the air and never negative with tire.front.unilateral; negative when the linear tire pulls">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.airborne" valueReference="234" causality="output" variability="continuous" initial="calculated" description="1 while the front wheels are in the air (tire.front.unilateral), 0 while the tires touch the road (always 0 with the bilateral tire)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.time_without_contact" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Time the front wheels spent in the air since the start (tire.front.unilateral)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.stop_force" valueReference="240" causality="output" variability="continuous" initial="calculated" description="Force of the rear bump (positive) and rebound (negative) stops at the wheel; 0 in the linear variant">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.friction_force" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Dry friction force of the rear suspension at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking (both axles' holding forces solved together); 0 in the linear variant">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.rear.sticking" valueReference="242" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the rear suspension (stick), else 0 (always 0 without friction.rear.force)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.total_force" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Total vertical load of the two rear tires, the static load (m_s a/l + rear.unsprung_mass) gravity (Eq. 26.78) plus tire.rear.force: 0 in the air and never negative with tire.rear.unilateral; negative when the linear tire pulls">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.airborne" valueReference="244" causality="output" variability="continuous" initial="calculated" description="1 while the rear wheels are in the air (tire.rear.unilateral), 0 while the tires touch the road (always 0 with the bilateral tire)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.time_without_contact" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Time the rear wheels spent in the air since the start (tire.rear.unilateral)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.dissipated_energy" valueReference="250" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear dampers, the dry friction and the tire damping of both axles (integrated with the state); 0 in the linear variant">
+      <Real unit="J"/>
+    </ScalarVariable>
     <ScalarVariable name="wheelbase" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="l = a + b">
       <Real unit="m"/>
     </ScalarVariable>
@@ -331,29 +442,29 @@
     <Outputs>
       <Unknown name="body.z" dependencies=""/>
       <Unknown name="body.v" dependencies=""/>
-      <Unknown name="body.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="body.pitch" dependencies=""/>
       <Unknown name="body.pitch_rate" dependencies=""/>
-      <Unknown name="body.pitch_acceleration" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.pitch_acceleration" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="body.front.z" dependencies=""/>
       <Unknown name="body.front.v" dependencies=""/>
-      <Unknown name="body.front.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.front.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="body.rear.z" dependencies=""/>
       <Unknown name="body.rear.v" dependencies=""/>
-      <Unknown name="body.rear.a" dependencies="road.front.h road.rear.h"/>
-      <Unknown name="seat.a" dependencies="road.front.h road.rear.h"/>
+      <Unknown name="body.rear.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
+      <Unknown name="seat.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="wheel.front.z" dependencies=""/>
       <Unknown name="wheel.front.v" dependencies="road.front.h"/>
-      <Unknown name="wheel.front.a" dependencies="road.front.h road.front.h_dot"/>
+      <Unknown name="wheel.front.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="wheel.rear.z" dependencies=""/>
       <Unknown name="wheel.rear.v" dependencies="road.rear.h"/>
-      <Unknown name="wheel.rear.a" dependencies="road.rear.h road.rear.h_dot"/>
+      <Unknown name="wheel.rear.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="suspension.front.deflection" dependencies=""/>
       <Unknown name="suspension.front.deflection_rate" dependencies="road.front.h"/>
-      <Unknown name="suspension.front.force" dependencies="road.front.h"/>
+      <Unknown name="suspension.front.force" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="suspension.rear.deflection" dependencies=""/>
       <Unknown name="suspension.rear.deflection_rate" dependencies="road.rear.h"/>
-      <Unknown name="suspension.rear.force" dependencies="road.rear.h"/>
+      <Unknown name="suspension.rear.force" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
       <Unknown name="tire.front.deflection" dependencies="road.front.h"/>
       <Unknown name="tire.front.force" dependencies="road.front.h road.front.h_dot"/>
       <Unknown name="tire.rear.deflection" dependencies="road.rear.h"/>
@@ -388,6 +499,19 @@
       <Unknown name="suspension.front.travel_max_rebound" dependencies=""/>
       <Unknown name="suspension.rear.travel_max_jounce" dependencies=""/>
       <Unknown name="suspension.rear.travel_max_rebound" dependencies=""/>
+      <Unknown name="suspension.front.stop_force" dependencies=""/>
+      <Unknown name="suspension.front.friction_force" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
+      <Unknown name="friction.front.sticking" dependencies=""/>
+      <Unknown name="tire.front.total_force" dependencies="road.front.h road.front.h_dot"/>
+      <Unknown name="tire.front.airborne" dependencies=""/>
+      <Unknown name="tire.front.time_without_contact" dependencies=""/>
+      <Unknown name="suspension.rear.stop_force" dependencies=""/>
+      <Unknown name="suspension.rear.friction_force" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>
+      <Unknown name="friction.rear.sticking" dependencies=""/>
+      <Unknown name="tire.rear.total_force" dependencies="road.rear.h road.rear.h_dot"/>
+      <Unknown name="tire.rear.airborne" dependencies=""/>
+      <Unknown name="tire.rear.time_without_contact" dependencies=""/>
+      <Unknown name="suspension.dissipated_energy" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

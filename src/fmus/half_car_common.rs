@@ -1,5 +1,8 @@
 //! What the two half-car bindings share: the body and suspension parameters and the calculated
-//! parameters of sections 26.5.1-26.5.3, for either FMU's generated `vr` module.
+//! parameters of sections 26.5.1-26.5.3, for either FMU's generated `vr` module, and the
+//! comfort outputs of the linear variants.
+
+use crate::models::half_car::HalfCarSummary;
 
 /// `PitchBody`, front and rear `AxleSuspension` from either FMU's generated `Parameters`, by the
 /// common variable names (the compiler checks both descriptions have them).
@@ -69,4 +72,34 @@ macro_rules! half_car_calculated {
     }};
 }
 
-pub(crate) use {half_car_calculated, half_car_parameters};
+/// The comfort outputs of a linear half car (`$car`: `HalfCar2Dof` or `HalfCar4Dof`) with the
+/// static axle loads `loads` ([`static_loads`]): `half_car_comfort!` on its tire forces and
+/// suspension deflections, front then rear.
+macro_rules! linear_half_car_comfort {
+    ($vr:ident, $values:expr, $car_type:ident, $car:expr, $loads:expr $(,)?) => {{
+        use crate::fmus::comfort_outputs::half_car_comfort;
+        let car = &$car;
+        let tires = [car.tire_force(0), car.tire_force(1)];
+        let deflections = [car.suspension_deflection(0), car.suspension_deflection(1)];
+        half_car_comfort!(
+            $vr,
+            $values,
+            $car_type,
+            car.seat_position,
+            tires,
+            $loads,
+            deflections,
+        )
+    }};
+}
+
+/// Static axle loads \[N\] (front, rear): the sprung-mass shares m_s b/l, m_s a/l (Eq. 26.78)
+/// and the axle's unsprung mass (0 for the rigid-tire HalfCarPitch2DOF), times g.
+pub fn static_loads(summary: &HalfCarSummary, unsprung: [f64; 2], gravity: f64) -> [f64; 2] {
+    [
+        (summary.front_mass_share + unsprung[0]) * gravity,
+        (summary.rear_mass_share + unsprung[1]) * gravity,
+    ]
+}
+
+pub(crate) use {half_car_calculated, half_car_parameters, linear_half_car_comfort};

@@ -1,8 +1,9 @@
 //! HalfCarPitch2DOF: Eq. 26.66 with the interconnection of Eqs. 26.114-26.118
 //! (modelDescription/HalfCarPitch2DOF.xml).
 
-use super::comfort_outputs::half_car_comfort;
-use super::half_car_common::{half_car_calculated, half_car_parameters};
+use super::half_car_common::{
+    half_car_calculated, half_car_parameters, linear_half_car_comfort, static_loads,
+};
 use super::linear_slave::{LinearBinding, LinearSetup};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
@@ -47,22 +48,8 @@ impl LinearBinding for HalfCarPitch2DofFmu {
         let system = car.system();
         let summary = HalfCarSummary::new(&body, &front, &rear, &system);
         let (a, b) = (body.front_distance, -body.rear_distance);
-        // Static axle loads: the sprung-mass shares m_s b/l, m_s a/l (Eq. 26.78) times g.
-        let loads = [summary.front_mass_share, summary.rear_mass_share].map(|m| m * p.gravity);
-        let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
-        let deflections = [
-            car.suspension_deflection(FRONT),
-            car.suspension_deflection(REAR),
-        ];
-        let spec = half_car_comfort!(
-            vr,
-            v,
-            HalfCar2Dof,
-            car.seat_position,
-            tires,
-            loads,
-            deflections,
-        );
+        let loads = static_loads(&summary, [0.0, 0.0], p.gravity);
+        let spec = linear_half_car_comfort!(vr, v, HalfCar2Dof, car, loads);
         let setup = LinearSetup::new(system)
             .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)

@@ -1,11 +1,15 @@
-//! HalfCarPitch4DOF: Eq. 26.112 (modelDescription/HalfCarPitch4DOF.xml).
+//! HalfCarPitch4DOF: Eq. 26.112 (modelDescription/HalfCarPitch4DOF.xml), the linear variant
+//! (every nonlinear element off, exact step); the nonlinear one is in
+//! `half_car_pitch_4dof_nonlinear.rs`.
 
-use super::comfort_outputs::half_car_comfort;
-use super::half_car_common::{half_car_calculated, half_car_parameters};
-use super::linear_slave::{LinearBinding, LinearSetup};
+use super::half_car_common::{
+    half_car_calculated, half_car_parameters, linear_half_car_comfort, static_loads,
+};
+use super::linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 use crate::fmi2::description::ModelDescription;
-use crate::fmi2::slave::Values;
+use crate::fmi2::slave::{Inputs, Slave, Values};
 use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
+use crate::linear::Observation;
 use crate::models::checks::hz;
 use crate::models::half_car::{Axle, BeamMotion, HalfCar4Dof, HalfCarSummary};
 
@@ -28,48 +32,12 @@ impl LinearBinding for HalfCarPitch4DofFmu {
     }
 
     fn build(v: &Values) -> Result<LinearSetup, String> {
-        let p = Parameters::from_values(v);
-        let (body, front, rear) = half_car_parameters!(p);
-        let car = HalfCar4Dof {
-            body,
-            front: Axle {
-                suspension: front,
-                unsprung_mass: p.front_unsprung_mass,
-                tire_stiffness: p.front_tire_stiffness,
-                tire_damping: p.front_tire_damping,
-            },
-            rear: Axle {
-                suspension: rear,
-                unsprung_mass: p.rear_unsprung_mass,
-                tire_stiffness: p.rear_tire_stiffness,
-                tire_damping: p.rear_tire_damping,
-            },
-            seat_position: p.seat_position,
-        };
-        car.validate()?;
-        let system = car.system();
-        let summary = HalfCarSummary::new(&body, &front, &rear, &system);
+        let (car, summary) = linear_car(v)?;
+        let (body, system) = (car.body, car.system());
         let (hop_front, hop_rear) = car.wheel_hop_frequencies();
         let (a, b) = (body.front_distance, -body.rear_distance);
-        // Static axle loads: the sprung-mass shares (Eq. 26.78) and the axle's unsprung mass.
-        let loads = [
-            (summary.front_mass_share + p.front_unsprung_mass) * p.gravity,
-            (summary.rear_mass_share + p.rear_unsprung_mass) * p.gravity,
-        ];
-        let tires = [car.tire_force(FRONT), car.tire_force(REAR)];
-        let deflections = [
-            car.suspension_deflection(FRONT),
-            car.suspension_deflection(REAR),
-        ];
-        let spec = half_car_comfort!(
-            vr,
-            v,
-            HalfCar4Dof,
-            car.seat_position,
-            tires,
-            loads,
-            deflections,
-        );
+        let spec = linear_half_car_comfort!(vr, v, HalfCar4Dof, car, axle_loads(v, &summary));
+        let zero = || Observation::zero(4, 2);
         let setup = LinearSetup::new(system)
             .comfort(spec)
             .state(0, vr::BODY_Z, vr::BODY_V, v)
@@ -115,10 +83,152 @@ impl LinearBinding for HalfCarPitch4DofFmu {
             .output(vr::TIRE_FRONT_FORCE, car.tire_force(FRONT))
             .output(vr::TIRE_REAR_DEFLECTION, car.tire_deflection(REAR))
             .output(vr::TIRE_REAR_FORCE, car.tire_force(REAR))
+            // The nonlinear elements' outputs (issue 11) are 0 with all of them off; the total
+            // tire loads are the dynamic ones here, `WithStaticLoads` adds the static loads.
+            .output(vr::SUSPENSION_FRONT_STOP_FORCE, zero())
+            .output(vr::SUSPENSION_FRONT_FRICTION_FORCE, zero())
+            .output(vr::FRICTION_FRONT_STICKING, zero())
+            .output(vr::TIRE_FRONT_TOTAL_FORCE, car.tire_force(FRONT))
+            .output(vr::TIRE_FRONT_AIRBORNE, zero())
+            .output(vr::TIRE_FRONT_TIME_WITHOUT_CONTACT, zero())
+            .output(vr::SUSPENSION_REAR_STOP_FORCE, zero())
+            .output(vr::SUSPENSION_REAR_FRICTION_FORCE, zero())
+            .output(vr::FRICTION_REAR_STICKING, zero())
+            .output(vr::TIRE_REAR_TOTAL_FORCE, car.tire_force(REAR))
+            .output(vr::TIRE_REAR_AIRBORNE, zero())
+            .output(vr::TIRE_REAR_TIME_WITHOUT_CONTACT, zero())
+            .output(vr::SUSPENSION_DISSIPATED_ENERGY, zero())
             .calculated(vr::NATURAL_FREQUENCY_3, hz(summary.natural_frequencies[2]))
             .calculated(vr::NATURAL_FREQUENCY_4, hz(summary.natural_frequencies[3]))
             .calculated(vr::FRONT_WHEEL_HOP_FREQUENCY, hz(hop_front))
             .calculated(vr::REAR_WHEEL_HOP_FREQUENCY, hz(hop_rear));
         Ok(half_car_calculated!(vr, setup, summary))
+    }
+}
+
+/// The linear car of the current values (checked) and its summary.
+pub fn linear_car(v: &Values) -> Result<(HalfCar4Dof, HalfCarSummary), String> {
+    let p = Parameters::from_values(v);
+    let (body, front, rear) = half_car_parameters!(p);
+    let axle = |suspension, unsprung_mass, tire_stiffness, tire_damping| Axle {
+        suspension,
+        unsprung_mass,
+        tire_stiffness,
+        tire_damping,
+    };
+    let car = HalfCar4Dof {
+        body,
+        front: axle(
+            front,
+            p.front_unsprung_mass,
+            p.front_tire_stiffness,
+            p.front_tire_damping,
+        ),
+        rear: axle(
+            rear,
+            p.rear_unsprung_mass,
+            p.rear_tire_stiffness,
+            p.rear_tire_damping,
+        ),
+        seat_position: p.seat_position,
+    };
+    car.validate()?;
+    let summary = HalfCarSummary::new(&body, &front, &rear, &car.system());
+    Ok((car, summary))
+}
+
+/// The static axle loads (front, rear) of the current values and their car's summary.
+pub fn axle_loads(v: &Values, summary: &HalfCarSummary) -> [f64; 2] {
+    let p = Parameters::from_values(v);
+    let unsprung = [p.front_unsprung_mass, p.rear_unsprung_mass];
+    static_loads(summary, unsprung, p.gravity)
+}
+
+/// The linear slave with the static axle loads added to `tire.front.total_force` and
+/// `tire.rear.total_force` (an observation has no constant term); every other output, the
+/// step and the state are the linear slave's, bit for bit.
+pub struct WithStaticLoads {
+    linear: LinearSlave<HalfCarPitch4DofFmu>,
+    /// (value reference, static load).
+    loads: [(u32, f64); 2],
+}
+
+impl WithStaticLoads {
+    fn offset(&self, vr: u32) -> f64 {
+        self.loads
+            .iter()
+            .find(|(v, _)| *v == vr)
+            .map_or(0.0, |l| l.1)
+    }
+}
+
+impl Slave for WithStaticLoads {
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn rate_inputs() -> &'static [(u32, u32)] {
+        LinearSlave::<HalfCarPitch4DofFmu>::rate_inputs()
+    }
+
+    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
+        let linear = LinearSlave::configure(values, tolerance)?;
+        let (_, summary) = linear_car(values)?;
+        let [front, rear] = axle_loads(values, &summary);
+        Ok(WithStaticLoads {
+            linear,
+            loads: [
+                (vr::TIRE_FRONT_TOTAL_FORCE, front),
+                (vr::TIRE_REAR_TOTAL_FORCE, rear),
+            ],
+        })
+    }
+
+    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
+        self.linear.calculated_parameters()
+    }
+
+    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
+        let value = self.linear.evaluate(vr, inputs)?;
+        Some(value + self.offset(vr))
+    }
+
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        if !self.linear.evaluate_into(vrs, inputs, out) {
+            return false;
+        }
+        for (vr, value) in vrs.iter().zip(out.iter_mut()) {
+            *value += self.offset(*vr);
+        }
+        true
+    }
+
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        self.linear.outputs_surely_finite(inputs)
+    }
+
+    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        self.linear.step(dt, inputs)
+    }
+
+    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
+        let d = self.linear.output_derivative(vr, order, inputs)?;
+        Some(if order == 0 { d + self.offset(vr) } else { d })
+    }
+
+    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
+        self.linear.partial_derivative(unknown, known, inputs)
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        self.linear.save_state()
+    }
+
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        self.linear.save_state_into(out)
+    }
+
+    fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.linear.restore_state(state)
     }
 }

@@ -12,6 +12,7 @@ pub mod ode_slave;
 pub mod half_car_common;
 pub mod half_car_pitch_2dof;
 pub mod half_car_pitch_4dof;
+pub mod half_car_pitch_4dof_nonlinear;
 pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
 pub mod quarter_car_3dof;
@@ -52,7 +53,11 @@ pub type HalfCarPitch2DOF = RoadSourced<
     geometry::HalfCarPitch2DofRoad,
 >;
 pub type HalfCarPitch4DOF = RoadSourced<
-    LinearSlave<half_car_pitch_4dof::HalfCarPitch4DofFmu>,
+    either_slave::EitherSlave<
+        half_car_pitch_4dof::WithStaticLoads,
+        OdeSlave<half_car_pitch_4dof_nonlinear::HalfCarPitch4DofNonlinear>,
+        half_car_pitch_4dof_nonlinear::AllLinear,
+    >,
     geometry::HalfCarPitch4DofRoad,
 >;
 pub type QuarterCar3DOF =

@@ -7,6 +7,8 @@
 pub mod contact;
 pub mod damper;
 pub mod friction;
+pub mod half_car;
+mod half_car_modes;
 pub mod quarter_car;
 pub mod stops;
 

@@ -1,0 +1,311 @@
+//! The nonlinear variant of HalfCarPitch4DOF (issue 11, section 26.7): the same model
+//! description, integrated with event location by the ODE slave whenever one nonlinear element
+//! of either axle is on ([`HalfCarPitch4DofNonlinear`]); with all of them off ([`AllLinear`])
+//! the linear binding steps exactly, bit for bit as before.
+
+use super::comfort_outputs::half_car_comfort;
+use super::either_slave::Choice;
+use super::half_car_pitch_4dof::{axle_loads, linear_car, HalfCarPitch4DofFmu};
+use super::linear_slave::LinearBinding;
+use super::ode_slave::{OdeBinding, OdeSetup};
+use crate::comfort::{ComfortOutput, WithComfort};
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::Values;
+use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
+use crate::integrate::Road;
+use crate::models::nonlinear::half_car::{
+    airborne, wheel, wheel_rate, NonlinearAxle, NonlinearHalfCar, Output as O, DISSIPATED, THETA,
+    THETA_RATE, V_S, Z_S,
+};
+use crate::models::nonlinear::{
+    Coulomb, Damper, DamperTable, Stop, Stops, Suspension, UnilateralTire,
+};
+
+/// One axle's nonlinear parameters, by the generated field names.
+struct Elements {
+    name: &'static str,
+    kind: i32,
+    c: f64,
+    mu: f64,
+    a: f64,
+    b: f64,
+    v_b: f64,
+    table_vr: u32,
+    friction: f64,
+    bump: (f64, f64),
+    rebound: (f64, f64),
+    unilateral: bool,
+}
+
+/// Both axles' [`Elements`].
+fn axles(p: &Parameters) -> [Elements; 2] {
+    [
+        Elements {
+            name: "front",
+            kind: p.damper_front_kind,
+            c: p.front_damping_coefficient,
+            mu: p.damper_front_asymmetry,
+            a: p.damper_front_sqrt_force,
+            b: p.damper_front_linear_deviation,
+            v_b: p.damper_front_blow_off_velocity,
+            table_vr: vr::DAMPER_FRONT_TABLE,
+            friction: p.friction_front_force,
+            bump: (p.bump_stop_front_clearance, p.bump_stop_front_stiffness),
+            rebound: (
+                p.rebound_stop_front_clearance,
+                p.rebound_stop_front_stiffness,
+            ),
+            unilateral: p.tire_front_unilateral,
+        },
+        Elements {
+            name: "rear",
+            kind: p.damper_rear_kind,
+            c: p.rear_damping_coefficient,
+            mu: p.damper_rear_asymmetry,
+            a: p.damper_rear_sqrt_force,
+            b: p.damper_rear_linear_deviation,
+            v_b: p.damper_rear_blow_off_velocity,
+            table_vr: vr::DAMPER_REAR_TABLE,
+            friction: p.friction_rear_force,
+            bump: (p.bump_stop_rear_clearance, p.bump_stop_rear_stiffness),
+            rebound: (p.rebound_stop_rear_clearance, p.rebound_stop_rear_stiffness),
+            unilateral: p.tire_rear_unilateral,
+        },
+    ]
+}
+
+impl Elements {
+    fn all_off(&self) -> bool {
+        self.kind == 0
+            && self.friction == 0.0
+            && self.bump.1 == 0.0
+            && self.rebound.1 == 0.0
+            && !self.unilateral
+    }
+
+    fn damper(&self, v: &Values) -> Result<Damper, String> {
+        let (c, axle) = (self.c, self.name);
+        Ok(match self.kind {
+            0 => Damper::Linear { c },
+            1 => Damper::Bilinear { c, mu: self.mu },
+            2 => Damper::Figure41 {
+                c,
+                a: self.a,
+                b: self.b,
+                v_b: self.v_b,
+            },
+            3 => {
+                let variable = format!("damper.{axle}.table");
+                let name = v.string(self.table_vr);
+                if name.is_empty() {
+                    return Err(format!(
+                        "{variable} is empty: name a CSV file (damper.{axle}.kind = 3)"
+                    ));
+                }
+                Damper::Table(DamperTable::read(&v.resource_file(name, &variable)?)?)
+            }
+            k => return Err(format!("damper.{axle}.kind = {k} must be 0, 1, 2 or 3")),
+        })
+    }
+
+    fn suspension(&self, v: &Values, wheel_rate: f64) -> Result<Suspension, String> {
+        let stop = |(clearance, stiffness): (f64, f64)| {
+            (stiffness != 0.0).then_some(Stop {
+                clearance,
+                stiffness,
+            })
+        };
+        Ok(Suspension {
+            wheel_rate,
+            damper: self.damper(v)?,
+            damper_ratio: 1.0,
+            stops: Stops {
+                bump: stop(self.bump),
+                rebound: stop(self.rebound),
+            },
+            friction: Coulomb {
+                force: self.friction,
+            },
+        })
+    }
+}
+
+/// The linear variant unless a nonlinear element is on.
+pub struct AllLinear;
+
+impl Choice for AllLinear {
+    fn first(v: &Values) -> bool {
+        axles(&Parameters::from_values(v))
+            .iter()
+            .all(Elements::all_off)
+    }
+}
+
+pub struct HalfCarPitch4DofNonlinear;
+
+impl OdeBinding for HalfCarPitch4DofNonlinear {
+    type Model = WithComfort<NonlinearHalfCar>;
+
+    fn description() -> &'static ModelDescription {
+        &DESCRIPTION
+    }
+
+    fn road() -> &'static [(u32, u32)] {
+        &[
+            (vr::ROAD_FRONT_H, vr::ROAD_FRONT_H_DOT),
+            (vr::ROAD_REAR_H, vr::ROAD_REAR_H_DOT),
+        ]
+    }
+
+    fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
+        let (linear, summary) = linear_car(v)?;
+        let loads = axle_loads(v, &summary);
+        let p = Parameters::from_values(v);
+        let elements = axles(&p);
+        let linear_axles = [linear.front, linear.rear];
+        let mut built = Vec::with_capacity(2);
+        for j in 0..2 {
+            let (e, l) = (&elements[j], &linear_axles[j]);
+            built.push(NonlinearAxle {
+                suspension: e.suspension(v, l.suspension.spring_stiffness)?,
+                unsprung_mass: l.unsprung_mass,
+                tire: UnilateralTire {
+                    stiffness: 2.0 * l.tire_stiffness,
+                    damping: 2.0 * l.tire_damping,
+                    static_load: loads[j],
+                },
+                unilateral: e.unilateral,
+            });
+        }
+        let rear = built.pop().expect("two axles");
+        let front = built.pop().expect("two axles");
+        let car = NonlinearHalfCar {
+            body: linear.body,
+            axles: [front, rear],
+        };
+        car.validate()?;
+        let h = [v.get(vr::ROAD_FRONT_H), v.get(vr::ROAD_REAR_H)];
+        let hd = [v.get(vr::ROAD_FRONT_H_DOT), v.get(vr::ROAD_REAR_H_DOT)];
+        let road = Road {
+            value: &h,
+            slope: &hd,
+        };
+        let q = [
+            vr::BODY_Z,
+            vr::BODY_PITCH,
+            vr::WHEEL_FRONT_Z,
+            vr::WHEEL_REAR_Z,
+        ]
+        .map(|r| v.get(r));
+        let qdot = [
+            vr::BODY_V,
+            vr::BODY_PITCH_RATE,
+            vr::WHEEL_FRONT_V,
+            vr::WHEEL_REAR_V,
+        ]
+        .map(|r| v.get(r));
+        let x0 = car.initial_state(q, qdot, &road);
+        let spec = half_car_comfort!(
+            vr,
+            v,
+            O,
+            p.seat_position,
+            [O::TireForce(0), O::TireForce(1)],
+            loads,
+            [O::Deflection(0), O::Deflection(1)],
+        );
+        let model = WithComfort::new(car, &spec);
+        let x0 = model.initial_state(&x0, &road);
+        let mut setup = OdeSetup::new(model, x0);
+        for (vr, o) in outputs(
+            linear.body.front_distance,
+            linear.body.rear_distance,
+            p.seat_position,
+        ) {
+            setup = setup.output(vr, ComfortOutput::Model(o));
+        }
+        for (vr, k, figure) in &spec.figures {
+            setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
+        }
+        // The calculated parameters are the linear car's (modes, Olley's criteria).
+        let linear_setup = HalfCarPitch4DofFmu::build(v)?;
+        for (vr, value) in linear_setup.calculated_values() {
+            setup = setup.calculated(*vr, *value);
+        }
+        Ok(setup)
+    }
+}
+
+/// Every model output of the description, with a = front axle distance, b = rear.
+fn outputs(a: f64, b: f64, seat: f64) -> Vec<(u32, O)> {
+    let mut out = vec![
+        (vr::BODY_Z, O::State(Z_S)),
+        (vr::BODY_V, O::State(V_S)),
+        (vr::BODY_A, O::HeaveAcceleration),
+        (vr::BODY_PITCH, O::State(THETA)),
+        (vr::BODY_PITCH_RATE, O::State(THETA_RATE)),
+        (vr::BODY_PITCH_ACCELERATION, O::PitchAcceleration),
+        (vr::BODY_FRONT_Z, O::PointDisplacement(a)),
+        (vr::BODY_FRONT_V, O::PointVelocity(a)),
+        (vr::BODY_FRONT_A, O::PointAcceleration(a)),
+        (vr::BODY_REAR_Z, O::PointDisplacement(-b)),
+        (vr::BODY_REAR_V, O::PointVelocity(-b)),
+        (vr::BODY_REAR_A, O::PointAcceleration(-b)),
+        (vr::SEAT_A, O::PointAcceleration(seat)),
+        (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
+    ];
+    let per_axle = [
+        [
+            vr::WHEEL_FRONT_Z,
+            vr::WHEEL_FRONT_V,
+            vr::WHEEL_FRONT_A,
+            vr::SUSPENSION_FRONT_DEFLECTION,
+            vr::SUSPENSION_FRONT_DEFLECTION_RATE,
+            vr::SUSPENSION_FRONT_FORCE,
+            vr::TIRE_FRONT_DEFLECTION,
+            vr::TIRE_FRONT_FORCE,
+            vr::SUSPENSION_FRONT_STOP_FORCE,
+            vr::SUSPENSION_FRONT_FRICTION_FORCE,
+            vr::FRICTION_FRONT_STICKING,
+            vr::TIRE_FRONT_TOTAL_FORCE,
+            vr::TIRE_FRONT_AIRBORNE,
+            vr::TIRE_FRONT_TIME_WITHOUT_CONTACT,
+        ],
+        [
+            vr::WHEEL_REAR_Z,
+            vr::WHEEL_REAR_V,
+            vr::WHEEL_REAR_A,
+            vr::SUSPENSION_REAR_DEFLECTION,
+            vr::SUSPENSION_REAR_DEFLECTION_RATE,
+            vr::SUSPENSION_REAR_FORCE,
+            vr::TIRE_REAR_DEFLECTION,
+            vr::TIRE_REAR_FORCE,
+            vr::SUSPENSION_REAR_STOP_FORCE,
+            vr::SUSPENSION_REAR_FRICTION_FORCE,
+            vr::FRICTION_REAR_STICKING,
+            vr::TIRE_REAR_TOTAL_FORCE,
+            vr::TIRE_REAR_AIRBORNE,
+            vr::TIRE_REAR_TIME_WITHOUT_CONTACT,
+        ],
+    ];
+    for (j, vrs) in per_axle.iter().enumerate() {
+        let signals = [
+            O::State(wheel(j)),
+            O::State(wheel_rate(j)),
+            O::WheelAcceleration(j),
+            O::Deflection(j),
+            O::DeflectionRate(j),
+            O::SuspensionForce(j),
+            O::TireDeflection(j),
+            O::TireForce(j),
+            O::StopForce(j),
+            O::FrictionForce(j),
+            O::Sticking(j),
+            O::TireTotalForce(j),
+            O::Airborne(j),
+            O::State(airborne(j)),
+        ];
+        out.extend(vrs.iter().copied().zip(signals));
+    }
+    out
+}
