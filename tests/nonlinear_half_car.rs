@@ -122,7 +122,7 @@ fn all_linear_is_eq_26_112() {
 /// communication points and the number of switches.
 fn free_run(
     car: &NonlinearHalfCar,
-    x: &mut Vec<f64>,
+    x: &mut [f64],
     dt: f64,
     steps: usize,
 ) -> (Vec<Vec<f64>>, usize) {
@@ -132,12 +132,12 @@ fn free_run(
         slope: &zero,
     };
     let mut solver = Dopri5::new(Tolerances::scaled(1e-10, &car.nominal()));
-    let mut out = vec![x.clone()];
+    let mut out = vec![x.to_vec()];
     let mut events = 0;
     for i in 0..steps {
         let t = i as f64 * dt;
         events += integrate_hybrid(&mut solver, car, t, t + dt, x, &road).unwrap();
-        out.push(x.clone());
+        out.push(x.to_vec());
     }
     (out, events)
 }

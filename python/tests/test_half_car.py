@@ -409,6 +409,22 @@ def test_fmu_state_round_trip(ident, tmp_path):
         other.close()
 
 
+# HalfCarPitch4DOF's ModelStructure also declares the feedthrough of its nonlinear variant
+# (issue 11): a sticking axle is held by the force its tire needs, so accelerations and
+# suspension forces then depend on the road rates of both axles. These pairs are 0 in the linear
+# variant tested here; test_nonlinear_half_car.py checks them on the sticking car.
+_ACCELERATIONS = ["body.a", "body.pitch_acceleration", "body.front.a", "body.rear.a", "seat.a"]
+STICK_FEEDTHROUGH = {
+    *{(o, i) for o in _ACCELERATIONS for i in ("road.front.h_dot", "road.rear.h_dot")},
+    ("wheel.front.a", "road.rear.h"), ("wheel.front.a", "road.rear.h_dot"),
+    ("wheel.rear.a", "road.front.h"), ("wheel.rear.a", "road.front.h_dot"),
+    ("suspension.front.force", "road.front.h_dot"), ("suspension.front.force", "road.rear.h"),
+    ("suspension.front.force", "road.rear.h_dot"), ("suspension.rear.force", "road.rear.h_dot"),
+    ("suspension.rear.force", "road.front.h"), ("suspension.rear.force", "road.front.h_dot"),
+    *{(f"suspension.{a}.friction_force", i) for a in ("front", "rear") for i in INPUTS},
+}
+
+
 @pytest.mark.parametrize("ident,params", [
     ("HalfCarPitch2DOF", dict(INTERCONNECTED, seat=0.7)),
     ("HalfCarPitch4DOF", dict(EXAMPLE_26_10, cp1=150.0, cp2=100.0, seat=0.7)),
@@ -416,7 +432,7 @@ def test_fmu_state_round_trip(ident, tmp_path):
 def test_declared_dependencies_are_exact(ident, params):
     """ModelStructure: with every coupling switched on, the directional derivative of each output
     with respect to each input is non-zero exactly where the model description declares a
-    dependency."""
+    dependency (besides the nonlinear variant's STICK_FEEDTHROUGH, declared and 0 here)."""
     s = Slave(ident).initialize(parameters=fmu_parameters(params))
     try:
         for out in s.md.outputs:
@@ -424,6 +440,9 @@ def test_declared_dependencies_are_exact(ident, params):
             for name in INPUTS:
                 d = s.fmu.getDirectionalDerivative([out.variable.valueReference],
                                                    [s.vr[name]], [1.0])[0]
+                if ident == "HalfCarPitch4DOF" and (out.variable.name, name) in STICK_FEEDTHROUGH:
+                    assert name in declared and d == 0.0, (out.variable.name, name, d)
+                    continue
                 assert (d != 0.0) == (name in declared), (out.variable.name, name, d)
     finally:
         s.close()

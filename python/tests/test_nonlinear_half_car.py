@@ -95,21 +95,24 @@ def scipy_bump(t, roads, c_jounce, c_rebound, cp):
         h0 = np.array([hf[i], hr[i]])
         road = lambda tau: (h0 + slope * (tau - t[i]), slope)  # noqa: E731
         a, b = t[i], t[i + 1]
-        while b - a > 1e-14:
+        for _ in range(100):  # events per piece (a loop here would be a bug)
+            if b - a <= 1e-14:
+                break
             rhs = rhs_half_car(c_jounce, c_rebound, cp, sides, road)
             dv = np.array(y[6:8]) - y[4] + X * y[5]
+            acc = np.array(rhs(a, y))
+            resting = [False, False]
             for j in range(2):
-                if dv[j] != 0.0:
-                    sides[j] = np.sign(dv[j])
-                else:  # at rest on the kink: the branch the acceleration takes
-                    acc = np.array(rhs(a, y))
-                    ddv = acc[6 + j] - acc[4] + X[j] * acc[5]
-                    if ddv != 0.0:
-                        sides[j] = np.sign(ddv)
+                ddv = acc[6 + j] - acc[4] + X[j] * acc[5]
+                if dv[j] == 0.0 and ddv != 0.0:  # at rest on the kink: the way it accelerates
+                    sides[j] = np.sign(ddv)
+                resting[j] = dv[j] == 0.0 and ddv == 0.0
             rhs = rhs_half_car(c_jounce, c_rebound, cp, sides, road)
 
             def crossing(j):
                 def g(tau, y):
+                    if resting[j]:  # at rest, not accelerating (before the bump): no kink
+                        return 1.0
                     return sides[j] * (y[6 + j] - y[4] + X[j] * y[5])
                 g.terminal, g.direction = True, -1
                 return g
@@ -124,6 +127,8 @@ def scipy_bump(t, roads, c_jounce, c_rebound, cp):
                 a = sol.t[-1]
             else:
                 a = b
+        else:
+            raise AssertionError(f"more than 100 events in the road piece at {t[i]}")
         out.append(y.copy())
     return np.array(out)
 
@@ -132,8 +137,10 @@ def test_asymmetric_dampers_on_a_bump_against_scipy():
     """Both axles with the bilinear damper, rebound at the default c_j and jounce at 80 % of it
     (mu = 1/9), tire damping 150 / 100 Ns/m, Example 26.2's bump at 100 km/h front then rear:
     the FMU at rtol 1e-10 agrees with scipy (DOP853 at 1e-12, kinks located) to 1e-8 m and
-    1e-8 rad (1e-7 of the bump height: rtol times the ~1e3 steps' accumulation, with margin);
-    the asymmetric dampers let the body move more than symmetric ones of the rebound value."""
+    1e-8 rad (1e-7 of the bump height: rtol times the ~1e3 steps' accumulation, with margin).
+    The bump is taken in jounce, where the dampers are 20 % softer than the linear ones of the
+    rebound value: less of it reaches the body (lower peak heave), and the motions differ by far
+    more than the tolerance."""
     t = np.arange(801) * DT
     roads = bump(t)
     cp = np.array([150.0, 100.0])
@@ -148,7 +155,8 @@ def test_asymmetric_dampers_on_a_bump_against_scipy():
     err = np.max(np.abs(fmu - ref[:, :4]), axis=0)
     assert np.all(err < 1e-8), err
     linear = run_fmu({"front.tire_damping": cp[0], "rear.tire_damping": cp[1]}, t, roads, names)
-    assert np.max(np.abs(fmu[:, 0])) > np.max(np.abs(linear[:, 0])) > 1e-3
+    assert 1e-3 < np.max(np.abs(fmu[:, 0])) < np.max(np.abs(linear[:, 0]))
+    assert np.max(np.abs(fmu - linear)) > 1e-4
 
 
 def test_lift_off_of_the_front_wheels():
@@ -192,7 +200,8 @@ def test_friction_energy_balance_and_stick_at_the_end():
     and pitched 0.015 rad: the energy dissipated (dampers, friction, tire damping) equals the
     loss of mechanical energy to 1e-6 of the initial energy (rtol 1e-10 on every state,
     accumulated over 3000 steps, with margin), both axles end stuck off equilibrium (holding
-    forces within F_f), and the sticking flags change a bounded number of times (no chatter)."""
+    forces within F_f; the car still bounces on its tires, damped by them), and the sticking
+    flags change a bounded number of times (no chatter)."""
     t = np.arange(3001) * DT
     flat = (np.zeros_like(t), np.zeros_like(t))
     params = {"body.z": 0.04, "body.pitch": 0.015, "friction.front.force": 300.0,
@@ -208,7 +217,6 @@ def test_friction_energy_balance_and_stick_at_the_end():
     assert changes < 30, changes
     assert abs(out[-1, 11]) <= 300.0 and abs(out[-1, 12]) <= 200.0
     assert abs(out[-1, 4]) + abs(out[-1, 5]) > 1e-5  # held off equilibrium by friction
-    assert np.max(np.abs(out[-1, :4])) < 1e-9  # at rest
 
 
 NONLINEAR = dict(integers={"damper.front.kind": 1, "damper.rear.kind": 2},
