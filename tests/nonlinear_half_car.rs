@@ -254,3 +254,49 @@ fn lift_off_total_force_never_negative() {
         "{airborne} steps airborne, landed {landed}"
     );
 }
+
+/// While friction holds one axle (or both) its deflection rate stays 0: d_j'' = 0 from the
+/// solved holding forces (1x1 and 2x2 systems), at a state with the other axle moving and a
+/// road under both; the friction force reported is the holding force less spring and damper.
+/// Tolerance 1e-12 of the accelerations' scale (round-off of the small solves).
+#[test]
+fn holding_forces_keep_the_sticking_deflection_rates_at_zero() {
+    let car = car(linear_dampers(), [5e4, 5e4], false);
+    let (h, r) = ([0.02, -0.01], [0.5, -0.3]);
+    let road = Road {
+        value: &h,
+        slope: &r,
+    };
+    for stick in [[true, false], [false, true], [true, true]] {
+        // Velocities with d_j' = 0 on the sticking axles (Z_j' = Z_s' - x_j theta').
+        let (vs, om) = (0.2, -0.1);
+        let mut qd = [vs, om, 0.7, -0.4];
+        for j in 0..2 {
+            if stick[j] {
+                qd[2 + j] = vs - car.position(j) * om;
+            }
+        }
+        let mut x = car.initial_state([0.01, 0.005, -0.003, 0.004], qd, &road);
+        for j in 0..2 {
+            x[mode(j, STICK)] = if stick[j] { 1.0 } else { 0.0 };
+            x[mode(j, 0)] = 1.0;
+        }
+        let mut dx = vec![0.0; car.dimension()];
+        car.derivatives(0.0, &x, &road, &mut dx);
+        let scale = dx[4..8].iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        assert!(scale > 1.0);
+        for j in 0..2 {
+            let ddv = dx[wheel_rate(j)] - dx[V_S] + car.position(j) * dx[5];
+            if stick[j] {
+                assert!(ddv.abs() < 1e-12 * scale, "{stick:?} axle {j}: {ddv}");
+                let total = car.output(Output::SuspensionForce(j), 0.0, &x, &road);
+                let friction = car.output(Output::FrictionForce(j), 0.0, &x, &road);
+                let d = car.output(Output::Deflection(j), 0.0, &x, &road);
+                let k = car.axles[j].suspension.wheel_rate;
+                assert!((total - friction - k * d).abs() < 1e-9 * total.abs().max(1.0));
+            } else {
+                assert!(ddv.abs() > 1e-3 * scale, "{stick:?} axle {j} moves: {ddv}");
+            }
+        }
+    }
+}
