@@ -136,8 +136,9 @@ def scipy_bump(t, roads, c_jounce, c_rebound, cp):
 def test_asymmetric_dampers_on_a_bump_against_scipy():
     """Both axles with the bilinear damper, rebound at the default c_j and jounce at 80 % of it
     (mu = 1/9), tire damping 150 / 100 Ns/m, Example 26.2's bump at 100 km/h front then rear:
-    the FMU at rtol 1e-10 agrees with scipy (DOP853 at 1e-12, kinks located) to 1e-8 m and
-    1e-8 rad (1e-7 of the bump height: rtol times the ~1e3 steps' accumulation, with margin).
+    the FMU at rtol 1e-10 agrees with scipy (DOP853 at 1e-12, kinks located) to 1e-9 m and
+    1e-9 rad (1e-8 of the bump height: rtol times the ~1e2 accepted steps' accumulation;
+    observed 4e-12).
     The bump is taken in jounce, where the dampers are 20 % softer than the linear ones of the
     rebound value: less of it reaches the body (lower peak heave), and the motions differ by far
     more than the tolerance."""
@@ -153,7 +154,7 @@ def test_asymmetric_dampers_on_a_bump_against_scipy():
                   integers={"damper.front.kind": 1, "damper.rear.kind": 1})
     ref = scipy_bump(t, roads, c * (1 - MU_80), c * (1 + MU_80), cp)
     err = np.max(np.abs(fmu - ref[:, :4]), axis=0)
-    assert np.all(err < 1e-8), err
+    assert np.all(err < 1e-9), err
     linear = run_fmu({"front.tire_damping": cp[0], "rear.tire_damping": cp[1]}, t, roads, names)
     assert 1e-3 < np.max(np.abs(fmu[:, 0])) < np.max(np.abs(linear[:, 0]))
     assert np.max(np.abs(fmu - linear)) > 1e-4
@@ -198,8 +199,8 @@ def mechanical_energy(o):
 def test_friction_energy_balance_and_stick_at_the_end():
     """Dry friction of 300 N front and 200 N rear, tire damping, no road, from the body 4 cm up
     and pitched 0.015 rad: the energy dissipated (dampers, friction, tire damping) equals the
-    loss of mechanical energy to 1e-6 of the initial energy (rtol 1e-10 on every state,
-    accumulated over 3000 steps, with margin), both axles end stuck off equilibrium (holding
+    loss of mechanical energy to 1e-8 of the initial energy (rtol 1e-10 on every state,
+    accumulated over 3000 steps; observed 2e-11), both axles end stuck off equilibrium (holding
     forces within F_f; the car still bounces on its tires, damped by them), and the sticking
     flags change a bounded number of times (no chatter)."""
     t = np.arange(3001) * DT
@@ -211,7 +212,7 @@ def test_friction_energy_balance_and_stick_at_the_end():
     e = mechanical_energy(out)
     assert e[0] > 10.0
     balance = e[0] - e - out[:, 8]
-    assert np.max(np.abs(balance)) < 1e-6 * e[0], np.max(np.abs(balance))
+    assert np.max(np.abs(balance)) < 1e-8 * e[0], np.max(np.abs(balance))
     assert out[-1, 9] == 1.0 and out[-1, 10] == 1.0
     changes = np.abs(np.diff(out[:, 9])).sum() + np.abs(np.diff(out[:, 10])).sum()
     assert changes < 30, changes
@@ -230,7 +231,8 @@ def test_communication_step_independence():
     """Bilinear front and Fig. 26.41 rear dampers, rear friction, a front bump stop and the
     unilateral front tire on the bump: 0.5 ms and 5 ms communication steps along the same
     piecewise-linear road (knots every 5 ms) agree at the 5 ms points within 1e-8 m
-    (rtol 1e-10 accumulated; the integrator keeps its own steps and locates every event)."""
+    (rtol 1e-10 accumulated over the events and the steps cut at the communication points;
+    observed 1e-9), the dissipated energy within 1e-6 of itself (observed 3e-9)."""
     coarse = np.arange(161) * 5e-3
     fine = np.arange(1601) * 5e-4
     knots = bump(coarse, h0=0.08, length=0.6)
