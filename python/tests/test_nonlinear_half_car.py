@@ -405,3 +405,18 @@ def test_declared_dependencies_cover_the_sticking_car():
                     assert name in declared, (out.variable.name, name, d)
     finally:
         s.close()
+
+
+def test_axle_element_errors_name_the_axle_variable():
+    """A Fig. 26.41 rear damper whose jounce slope c - 2b would be negative is refused at
+    initialization, the message naming the rear axle's variables."""
+    s = RecordingSlave("HalfCarPitch4DOF")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["damper.rear.kind"]], [2])
+    s.set_named({"rear.damping_coefficient": 500.0, "damper.rear.linear_deviation": 350.0})
+    s.fmu.enterInitializationMode()
+    with pytest.raises(Exception):
+        s.fmu.exitInitializationMode()
+    errors = " ".join(s.log.errors())
+    assert "rear.damping_coefficient" in errors and "damper.rear.linear_deviation" in errors, errors
+    s.fmu.freeInstance()
