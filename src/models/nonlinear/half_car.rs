@@ -371,39 +371,6 @@ impl NonlinearHalfCar {
         }
         e
     }
-
-    pub(super) fn evaluate(&self, output: Output, x: &[f64], road: &Road) -> f64 {
-        let k = self.both(x, road);
-        let forces = || self.forces(&k, x);
-        let acc = || self.accelerations(&forces());
-        match output {
-            Output::State(i) => x[i],
-            Output::HeaveAcceleration => acc()[0],
-            Output::PitchAcceleration => acc()[1],
-            Output::PointDisplacement(p) => x[Z_S] - p * x[THETA],
-            Output::PointVelocity(p) => x[V_S] - p * x[THETA_RATE],
-            Output::PointAcceleration(p) => {
-                let a = acc();
-                a[0] - p * a[1]
-            }
-            Output::WheelAcceleration(j) => acc()[wheel(j)],
-            Output::Deflection(j) => k[j].d,
-            Output::DeflectionRate(j) => k[j].v,
-            Output::SuspensionForce(j) => forces().suspension[j],
-            Output::StopForce(j) => {
-                let stops = &self.axles[j].suspension.stops;
-                stops.force(k[j].d, flag(x[mode(j, BUMP)]), flag(x[mode(j, REBOUND)]))
-            }
-            Output::FrictionForce(j) => forces().friction[j],
-            Output::Sticking(j) => bit(flag(x[mode(j, STICK)])),
-            Output::TireDeflection(j) => k[j].tire_d,
-            Output::TireForce(j) => self.tire_force(j, &k[j], x),
-            Output::TireTotalForce(j) => {
-                self.axles[j].tire.static_load + self.tire_force(j, &k[j], x)
-            }
-            Output::Airborne(j) => bit(!self.in_contact(j, x)),
-        }
-    }
 }
 
 /// A quarter-car element's message with the axle in the variable names.
