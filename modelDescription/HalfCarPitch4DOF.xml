@@ -244,6 +244,9 @@
     <ScalarVariable name="comfort.body.mtvv" valueReference="313" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.body.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.body.running_rms" valueReference="360" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.body.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.body.mtvv; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.body.vdv" valueReference="314" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.body.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
@@ -268,6 +271,9 @@
     <ScalarVariable name="comfort.seat.mtvv" valueReference="322" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.seat.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.seat.running_rms" valueReference="361" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.seat.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.seat.mtvv; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.seat.vdv" valueReference="323" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.seat.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
@@ -281,6 +287,9 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.pitch.mtvv" valueReference="332" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.pitch.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.running_rms" valueReference="362" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.pitch.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.pitch.mtvv; 0 while comfort.enabled is false">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.pitch.vdv" valueReference="333" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.pitch.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
@@ -361,6 +370,7 @@
       <Unknown name="comfort.body.a_w" dependencies=""/>
       <Unknown name="comfort.body.a_w_rms" dependencies=""/>
       <Unknown name="comfort.body.mtvv" dependencies=""/>
+      <Unknown name="comfort.body.running_rms" dependencies=""/>
       <Unknown name="comfort.body.vdv" dependencies=""/>
       <Unknown name="comfort.body.crest_factor" dependencies=""/>
       <Unknown name="comfort.body.a_rms" dependencies=""/>
@@ -369,11 +379,13 @@
       <Unknown name="comfort.seat.a_w" dependencies=""/>
       <Unknown name="comfort.seat.a_w_rms" dependencies=""/>
       <Unknown name="comfort.seat.mtvv" dependencies=""/>
+      <Unknown name="comfort.seat.running_rms" dependencies=""/>
       <Unknown name="comfort.seat.vdv" dependencies=""/>
       <Unknown name="comfort.seat.crest_factor" dependencies=""/>
       <Unknown name="comfort.pitch.a_w" dependencies=""/>
       <Unknown name="comfort.pitch.a_w_rms" dependencies=""/>
       <Unknown name="comfort.pitch.mtvv" dependencies=""/>
+      <Unknown name="comfort.pitch.running_rms" dependencies=""/>
       <Unknown name="comfort.pitch.vdv" dependencies=""/>
       <Unknown name="comfort.pitch.crest_factor" dependencies=""/>
       <Unknown name="tire.front.force_rms" dependencies=""/>

@@ -97,6 +97,9 @@
     <ScalarVariable name="comfort.body.mtvv" valueReference="62" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.body.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.body.running_rms" valueReference="360" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.body.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.body.mtvv; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.body.vdv" valueReference="63" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
@@ -224,6 +227,7 @@
       <Unknown name="comfort.body.a_w" dependencies=""/>
       <Unknown name="comfort.body.a_w_rms" dependencies=""/>
       <Unknown name="comfort.body.mtvv" dependencies=""/>
+      <Unknown name="comfort.body.running_rms" dependencies=""/>
       <Unknown name="comfort.body.vdv" dependencies=""/>
       <Unknown name="comfort.body.a_rms" dependencies=""/>
       <Unknown name="tire.force_rms" dependencies=""/>

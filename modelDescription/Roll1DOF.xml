@@ -134,17 +134,44 @@
     <ScalarVariable name="comfort.passenger.lateral.mtvv" valueReference="313" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.passenger.lateral.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.running_rms" valueReference="360" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.passenger.lateral.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.passenger.lateral.mtvv; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.passenger.lateral.vdv" valueReference="314" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.passenger.lateral.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.passenger.lateral.crest_factor" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.passenger.lateral.a_w| over comfort.passenger.lateral.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.lateral.a_rms" valueReference="368" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the unweighted passenger.lateral_acceleration since the start, exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.passenger.vertical.a_wf" valueReference="316" causality="output" variability="continuous" initial="calculated" description="a_wf: passenger.vertical_acceleration weighted with ISO 2631-1 W_f (motion sickness, Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.passenger.vertical.msdv" valueReference="317" causality="output" variability="continuous" initial="calculated" description="MSDV = (integral of a_wf^2 dt)^(1/2) since the start, the motion sickness dose value (ISO 2631-1 9, Annex D); 0 while comfort.enabled is false">
       <Real unit="m/s1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.a_w" valueReference="362" causality="output" variability="continuous" initial="calculated" description="a_w: passenger.vertical_acceleration weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.a_w_rms" valueReference="363" causality="output" variability="continuous" initial="calculated" description="r.m.s. of comfort.passenger.vertical.a_w since the start (ISO 2631-1 6.1), exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.running_rms" valueReference="364" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.passenger.vertical.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.passenger.vertical.mtvv; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.mtvv" valueReference="365" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.passenger.vertical.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.vdv" valueReference="366" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.passenger.vertical.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.crest_factor" valueReference="367" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.passenger.vertical.a_w| over comfort.passenger.vertical.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.passenger.vertical.a_rms" valueReference="369" causality="output" variability="continuous" initial="calculated" description="r.m.s. of the unweighted passenger.vertical_acceleration since the start, exact over each step; 0 while comfort.enabled is false">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.roll.a_w" valueReference="320" causality="output" variability="continuous" initial="calculated" description="a_w: body.roll_acceleration weighted with ISO 2631-1 W_e (Annex A), the filter state integrated with the model; 0 while comfort.enabled is false">
       <Real unit="rad/s2"/>
@@ -155,11 +182,26 @@
     <ScalarVariable name="comfort.roll.mtvv" valueReference="322" causality="output" variability="continuous" initial="calculated" description="MTVV: maximum of the running r.m.s. of comfort.roll.a_w, exponential form with 1 s integration time (ISO 2631-1 6.3.1); 0 while comfort.enabled is false">
       <Real unit="rad/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.roll.running_rms" valueReference="361" causality="output" variability="continuous" initial="calculated" description="Running r.m.s. of comfort.roll.a_w now: sqrt((1/tau) integral of a_w^2(u) exp((u - t)/tau) du), the exponential form with tau = 1 s integration time (ISO 2631-1 6.3.1), exact over each step; its maximum over the run is comfort.roll.mtvv; 0 while comfort.enabled is false">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="comfort.roll.vdv" valueReference="323" causality="output" variability="continuous" initial="calculated" description="VDV = (integral of a_w^4 dt)^(1/4) of comfort.roll.a_w since the start (ISO 2631-1 6.3.2); 0 while comfort.enabled is false">
       <Real unit="rad/s1.75"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.roll.crest_factor" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Crest factor: peak |comfort.roll.a_w| over comfort.roll.a_w_rms since the start (ISO 2631-1 6.2); 0 while comfort.enabled is false">
       <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.travel_max_jounce" valueReference="370" causality="output" variability="continuous" initial="calculated" description="Largest jounce since the start: max(0, max delta_1), delta_1 = d_1 (phi - alpha_t1) of the front suspension at the spring offset d_1 (the body rolls on the springs over the road slope, Eq. 26.119), on the side that a positive relative roll compresses (on the other side jounce and rebound swap: the same two figures); the initial deflection counts; 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.travel_max_rebound" valueReference="371" causality="output" variability="continuous" initial="calculated" description="Largest rebound since the start: max(0, -min delta_1), delta_1 = d_1 (phi - alpha_t1) of the front suspension at the spring offset d_1 (the body rolls on the springs over the road slope, Eq. 26.119), on the side that a positive relative roll compresses (on the other side jounce and rebound swap: the same two figures); the initial deflection counts; 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.travel_max_jounce" valueReference="372" causality="output" variability="continuous" initial="calculated" description="Largest jounce since the start: max(0, max delta_2), delta_2 = d_2 (phi - alpha_t2) of the rear suspension at the spring offset d_2 (the body rolls on the springs over the road slope, Eq. 26.119), on the side that a positive relative roll compresses (on the other side jounce and rebound swap: the same two figures); the initial deflection counts; 0 while comfort.enabled is false">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.travel_max_rebound" valueReference="373" causality="output" variability="continuous" initial="calculated" description="Largest rebound since the start: max(0, -min delta_2), delta_2 = d_2 (phi - alpha_t2) of the rear suspension at the spring offset d_2 (the body rolls on the springs over the road slope, Eq. 26.119), on the side that a positive relative roll compresses (on the other side jounce and rebound swap: the same two figures); the initial deflection counts; 0 while comfort.enabled is false">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- @fragment road_source.xml -->
     <!-- @fragment road_wheelbase.xml -->
@@ -177,15 +219,29 @@
       <Unknown name="comfort.passenger.lateral.a_w" dependencies=""/>
       <Unknown name="comfort.passenger.lateral.a_w_rms" dependencies=""/>
       <Unknown name="comfort.passenger.lateral.mtvv" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.running_rms" dependencies=""/>
       <Unknown name="comfort.passenger.lateral.vdv" dependencies=""/>
       <Unknown name="comfort.passenger.lateral.crest_factor" dependencies=""/>
+      <Unknown name="comfort.passenger.lateral.a_rms" dependencies=""/>
       <Unknown name="comfort.passenger.vertical.a_wf" dependencies=""/>
       <Unknown name="comfort.passenger.vertical.msdv" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.a_w" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.a_w_rms" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.running_rms" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.mtvv" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.vdv" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.crest_factor" dependencies=""/>
+      <Unknown name="comfort.passenger.vertical.a_rms" dependencies=""/>
       <Unknown name="comfort.roll.a_w" dependencies=""/>
       <Unknown name="comfort.roll.a_w_rms" dependencies=""/>
       <Unknown name="comfort.roll.mtvv" dependencies=""/>
+      <Unknown name="comfort.roll.running_rms" dependencies=""/>
       <Unknown name="comfort.roll.vdv" dependencies=""/>
       <Unknown name="comfort.roll.crest_factor" dependencies=""/>
+      <Unknown name="suspension.front.travel_max_jounce" dependencies=""/>
+      <Unknown name="suspension.front.travel_max_rebound" dependencies=""/>
+      <Unknown name="suspension.rear.travel_max_jounce" dependencies=""/>
+      <Unknown name="suspension.rear.travel_max_rebound" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

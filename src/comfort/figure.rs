@@ -48,6 +48,9 @@ pub enum Figure {
     Signal,
     /// r.m.s. since the start (ISO 2631-1 §6.1).
     Rms,
+    /// The running r.m.s. now, √E with E(t) = (1/τ) ∫ a²(u) e^{(u − t)/τ} du (ISO 2631-1
+    /// §6.3.1, exponential form, τ = 1 s): the quantity whose maximum is [`Figure::Mtvv`].
+    RunningRms,
     /// Maximum transient vibration value (ISO 2631-1 §6.3.1, τ = 1 s).
     Mtvv,
     /// Vibration dose value (ISO 2631-1 §6.3.2).
@@ -85,6 +88,7 @@ impl Figure {
         match self {
             Figure::Signal => signal(),
             Figure::Rms => c.rms(time),
+            Figure::RunningRms => c.running_rms(),
             Figure::Mtvv => c.mtvv(),
             Figure::Vdv => c.vdv(),
             Figure::AbsIntegral => c.abs_integral,
@@ -149,6 +153,8 @@ mod tests {
         assert_eq!(Figure::RmsRatio(0.0).value(&s, 0, none), 0.0);
         assert_eq!(Figure::CrestFactor.value(&s, 0, none), 15.0);
         assert_eq!(Figure::Msdv.value(&s, 0, none), 200.0);
+        s.channels[0].running_mean_square = 0.25;
+        assert_eq!(Figure::RunningRms.value(&s, 0, none), 0.5);
         assert_eq!(Figure::Signal.value(&s, 0, || 7.0), 7.0);
     }
 }

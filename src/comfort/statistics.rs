@@ -75,6 +75,11 @@ impl ChannelStatistics {
         }
     }
 
+    /// The running r.m.s. now, √E (exponential form of ISO 2631-1 §6.3.1, τ = 1 s).
+    pub fn running_rms(&self) -> f64 {
+        self.running_mean_square.sqrt()
+    }
+
     /// MTVV, the maximum of the running r.m.s. (ISO 2631-1 §6.3.1).
     pub fn mtvv(&self) -> f64 {
         self.max_running_mean_square.sqrt()
@@ -154,7 +159,7 @@ impl Statistics {
 
     /// The running r.m.s. now (exponential form of ISO 2631-1 §6.3.1, τ = 1 s).
     pub fn running_rms(&self, k: usize) -> f64 {
-        self.channels[k].running_mean_square.sqrt()
+        self.channels[k].running_rms()
     }
 
     /// MTVV, the maximum of the running r.m.s. (ISO 2631-1 §6.3.1).

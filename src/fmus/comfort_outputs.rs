@@ -27,6 +27,7 @@ macro_rules! quarter_car_comfort {
         .channel(body_a.clone(), Some(Weighting::Wk))
         .figure($vr::COMFORT_BODY_A_W, Figure::Signal)
         .figure($vr::COMFORT_BODY_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_BODY_RUNNING_RMS, Figure::RunningRms)
         .figure($vr::COMFORT_BODY_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_BODY_VDV, Figure::Vdv)
         .figure($vr::COMFORT_BODY_CREST_FACTOR, Figure::CrestFactor)
@@ -67,6 +68,7 @@ macro_rules! half_car_comfort {
         .channel(heave.clone(), Some(Weighting::Wk))
         .figure($vr::COMFORT_BODY_A_W, Figure::Signal)
         .figure($vr::COMFORT_BODY_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_BODY_RUNNING_RMS, Figure::RunningRms)
         .figure($vr::COMFORT_BODY_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_BODY_VDV, Figure::Vdv)
         .figure($vr::COMFORT_BODY_CREST_FACTOR, Figure::CrestFactor)
@@ -78,12 +80,14 @@ macro_rules! half_car_comfort {
         .channel($car::point_acceleration($seat), Some(Weighting::Wk))
         .figure($vr::COMFORT_SEAT_A_W, Figure::Signal)
         .figure($vr::COMFORT_SEAT_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_SEAT_RUNNING_RMS, Figure::RunningRms)
         .figure($vr::COMFORT_SEAT_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_SEAT_VDV, Figure::Vdv)
         .figure($vr::COMFORT_SEAT_CREST_FACTOR, Figure::CrestFactor)
         .channel($car::pitch_acceleration(), Some(Weighting::We))
         .figure($vr::COMFORT_PITCH_A_W, Figure::Signal)
         .figure($vr::COMFORT_PITCH_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_PITCH_RUNNING_RMS, Figure::RunningRms)
         .figure($vr::COMFORT_PITCH_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_PITCH_VDV, Figure::Vdv)
         .figure($vr::COMFORT_PITCH_CREST_FACTOR, Figure::CrestFactor)
@@ -120,37 +124,94 @@ macro_rules! half_car_comfort {
 
 /// The roll models' comfort outputs (issue 10) from the generated `vr` module of either roll
 /// model, over their signal type (`Observation`s of the linear Roll3DOF, outputs of an ODE
-/// model): W_d on the passenger's lateral acceleration, W_f on the vertical one (MSDV), W_e on
-/// the roll acceleration.
+/// model): W_d on the passenger's lateral acceleration, W_k (the vertical acceleration of the
+/// issue's "body vertical acceleration with Wk in every model": in a roll model it is the
+/// passenger's) and W_f (MSDV) on the vertical one, W_e on the roll acceleration, the
+/// unweighted r.m.s. of both passenger accelerations, and the largest jounce and rebound of
+/// each suspension (`deflections`: front, rear, at the spring offsets).
 macro_rules! roll_comfort {
-    ($vr:ident, $values:expr, $lateral:expr, $vertical:expr, $roll:expr $(,)?) => {{
+    ($vr:ident, $values:expr, $lateral:expr, $vertical:expr, $roll:expr,
+     $deflections:expr $(,)?) => {{
         use crate::comfort::{ComfortSpec, Figure, Weighting};
+        let (lateral, vertical) = ($lateral, $vertical);
+        let [front, rear] = $deflections;
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
             ..ComfortSpec::default()
         }
-        .channel($lateral, Some(Weighting::Wd))
+        .channel(lateral.clone(), Some(Weighting::Wd))
         .figure($vr::COMFORT_PASSENGER_LATERAL_A_W, Figure::Signal)
         .figure($vr::COMFORT_PASSENGER_LATERAL_A_W_RMS, Figure::Rms)
+        .figure(
+            $vr::COMFORT_PASSENGER_LATERAL_RUNNING_RMS,
+            Figure::RunningRms,
+        )
         .figure($vr::COMFORT_PASSENGER_LATERAL_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_PASSENGER_LATERAL_VDV, Figure::Vdv)
         .figure(
             $vr::COMFORT_PASSENGER_LATERAL_CREST_FACTOR,
             Figure::CrestFactor,
         )
-        .channel($vertical, Some(Weighting::Wf))
+        .channel(lateral, None)
+        .figure($vr::COMFORT_PASSENGER_LATERAL_A_RMS, Figure::Rms)
+        .channel(vertical.clone(), Some(Weighting::Wf))
         .figure($vr::COMFORT_PASSENGER_VERTICAL_A_WF, Figure::Signal)
         .figure($vr::COMFORT_PASSENGER_VERTICAL_MSDV, Figure::Msdv)
+        .channel(vertical.clone(), Some(Weighting::Wk))
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_A_W, Figure::Signal)
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_A_W_RMS, Figure::Rms)
+        .figure(
+            $vr::COMFORT_PASSENGER_VERTICAL_RUNNING_RMS,
+            Figure::RunningRms,
+        )
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_MTVV, Figure::Mtvv)
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_VDV, Figure::Vdv)
+        .figure(
+            $vr::COMFORT_PASSENGER_VERTICAL_CREST_FACTOR,
+            Figure::CrestFactor,
+        )
+        .channel(vertical, None)
+        .figure($vr::COMFORT_PASSENGER_VERTICAL_A_RMS, Figure::Rms)
         .channel($roll, Some(Weighting::We))
         .figure($vr::COMFORT_ROLL_A_W, Figure::Signal)
         .figure($vr::COMFORT_ROLL_A_W_RMS, Figure::Rms)
+        .figure($vr::COMFORT_ROLL_RUNNING_RMS, Figure::RunningRms)
         .figure($vr::COMFORT_ROLL_MTVV, Figure::Mtvv)
         .figure($vr::COMFORT_ROLL_VDV, Figure::Vdv)
         .figure($vr::COMFORT_ROLL_CREST_FACTOR, Figure::CrestFactor)
+        .channel(front, None)
+        .figure($vr::SUSPENSION_FRONT_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
+        .figure(
+            $vr::SUSPENSION_FRONT_TRAVEL_MAX_REBOUND,
+            Figure::MaxNegative,
+        )
+        .channel(rear, None)
+        .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_JOUNCE, Figure::MaxPositive)
+        .figure($vr::SUSPENSION_REAR_TRAVEL_MAX_REBOUND, Figure::MaxNegative)
     }};
 }
 
-pub(crate) use {half_car_comfort, quarter_car_comfort, roll_comfort};
+/// Roll3DOF's tire figures appended to a [`roll_comfort`] spec: the r.m.s. of each axle's
+/// dynamic tire roll moment (`moments`: front, rear) and of the dynamic load of each of its
+/// tires, the moment over the track (`tracks`; the pair carries M as ±M/t at ±t/2). No ratio to
+/// a static load, smallest total load or lift-off margin: Eq. 26.127 has no static tire load
+/// (the sprung mass's split between the axles and the unsprung masses are not parameters).
+macro_rules! roll_tire_comfort {
+    ($vr:ident, $spec:expr, $moments:expr, $tracks:expr $(,)?) => {{
+        use crate::comfort::Figure;
+        let ([front, rear], [front_track, rear_track]) = ($moments, $tracks);
+        $spec
+            .channel(front, None)
+            .figure($vr::TIRE_FRONT_MOMENT_RMS, Figure::Rms)
+            // r.m.s. of M/t: "RmsRatio" divides the r.m.s. by the track here.
+            .figure($vr::TIRE_FRONT_FORCE_RMS, Figure::RmsRatio(front_track))
+            .channel(rear, None)
+            .figure($vr::TIRE_REAR_MOMENT_RMS, Figure::Rms)
+            .figure($vr::TIRE_REAR_FORCE_RMS, Figure::RmsRatio(rear_track))
+    }};
+}
+
+pub(crate) use {half_car_comfort, quarter_car_comfort, roll_comfort, roll_tire_comfort};
 
 /// Most sub-intervals (ρ η ≤ 1, `ComfortStepper`) one step may take: a longer step of a stiff
 /// model is refused instead of hanging the master.

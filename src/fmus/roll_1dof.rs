@@ -114,6 +114,7 @@ impl OdeBinding for Roll1DofFmu {
             RollOutput::PassengerLateral,
             RollOutput::PassengerVertical,
             RollOutput::RollAcceleration,
+            [0, 1].map(RollOutput::SuspensionDeflection),
         );
         let model = WithComfort::new(car, &spec);
         let road = Road {

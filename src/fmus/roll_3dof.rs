@@ -2,7 +2,7 @@
 //! unsprung roll inertias are positive; with one of them zero (Eq. 26.128, the default of
 //! Example 26.12) the first-order model of `models::roll::three_dof` on the ODE slave.
 
-use super::comfort_outputs::roll_comfort;
+use super::comfort_outputs::{roll_comfort, roll_tire_comfort};
 use super::either_slave::Choice;
 use super::linear_slave::{LinearBinding, LinearSetup};
 use super::ode_slave::{OdeBinding, OdeSetup};
@@ -102,6 +102,13 @@ impl LinearBinding for Roll3DofLinearFmu {
             car.observation(O::PassengerLateral),
             car.observation(O::PassengerVertical),
             car.observation(O::RollAcceleration),
+            [0, 1].map(|i| car.observation(O::SuspensionDeflection(i))),
+        );
+        let spec = roll_tire_comfort!(
+            vr,
+            spec,
+            [0, 1].map(|i| car.observation(O::TireMoment(i))),
+            car.tires.map(|t| t.track),
         );
         let mut setup = LinearSetup::new(car.system())
             .comfort(spec)
@@ -151,7 +158,14 @@ impl OdeBinding for Roll3DofReducedFmu {
             v,
             O::PassengerLateral,
             O::PassengerVertical,
-            O::RollAcceleration
+            O::RollAcceleration,
+            [0, 1].map(O::SuspensionDeflection),
+        );
+        let spec = roll_tire_comfort!(
+            vr,
+            spec,
+            [0, 1].map(O::TireMoment),
+            car.tires.map(|t| t.track),
         );
         let calculated = all_calculated(&car);
         let x0 = car.state_from(phi, rate, alpha);

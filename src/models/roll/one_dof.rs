@@ -43,6 +43,9 @@ pub enum RollOutput {
     RollAcceleration,
     /// chi_i (phi - alpha_i) + G_i (phi' - alpha_i'), the roll moment of suspension i.
     SuspensionMoment(usize),
+    /// d_i (phi - alpha_i), the deflection of suspension i at its spring offset (positive on
+    /// the side a positive relative roll compresses).
+    SuspensionDeflection(usize),
     PassengerLateral,
     PassengerVertical,
     PassengerLateralSpecificForce,
@@ -175,6 +178,10 @@ impl Roll1Dof {
                 let axle = &self.axles[i];
                 axle.roll_stiffness() * (jet[k] - alpha[k])
                     + axle.roll_damping() * (jet[k + 1] - alpha[k + 1])
+            }
+            RollOutput::SuspensionDeflection(i) => {
+                let alpha = [road.value[i], road.slope[i], 0.0];
+                self.axles[i].spring_offset * (jet[k] - alpha[k])
             }
             RollOutput::PassengerLateral => self.passenger.lateral_acceleration(&jet, k),
             RollOutput::PassengerVertical => self.passenger.vertical_acceleration(&jet, k),

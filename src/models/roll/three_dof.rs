@@ -45,6 +45,9 @@ pub enum Roll3DofOutput {
     SuspensionMoment(usize),
     /// chi_pi (phi_i - alpha_i) + G_pi (phi_i' - alpha_i')
     TireMoment(usize),
+    /// d_i (phi - phi_i), the deflection of suspension i at its spring offset (positive on the
+    /// side a positive relative roll compresses).
+    SuspensionDeflection(usize),
     /// -h phi''
     PassengerLateral,
     /// y phi''
@@ -173,6 +176,10 @@ impl Roll3Dof {
                 let (c, g) = (self.tires[i].roll_stiffness(), self.tires[i].roll_damping());
                 z.q(1 + i, c).h(i, -c).qd(1 + i, g).hd(i, -g)
             }
+            Roll3DofOutput::SuspensionDeflection(i) => {
+                let d = self.axles()[i].spring_offset;
+                z.q(0, d).q(1 + i, -d)
+            }
             Roll3DofOutput::PassengerLateral => z.qdd(0, -height),
             Roll3DofOutput::PassengerVertical => z.qdd(0, offset),
             Roll3DofOutput::PassengerLateralSpecificForce => {
@@ -291,6 +298,9 @@ impl OdeModel for Roll3Dof {
                 let t = &self.tires[i];
                 t.roll_stiffness() * (k.phi[1 + i] - road.value[i])
                     + t.roll_damping() * (k.rate[1 + i] - road.slope[i])
+            }
+            Roll3DofOutput::SuspensionDeflection(i) => {
+                self.axles()[i].spring_offset * (k.phi[0] - k.phi[1 + i])
             }
             Roll3DofOutput::PassengerLateral => -height * k.acceleration,
             Roll3DofOutput::PassengerVertical => offset * k.acceleration,
