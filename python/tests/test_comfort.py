@@ -16,7 +16,12 @@ MODELS = ["QuarterCar1DOF", "QuarterCar2DOF"]
 
 
 def wk(f):
-    """|W_k| of ISO 2631-1 Annex A (Table A.2 parameters), written independently of the crate:
+    """|W_k| of ISO 2631-1 Annex A (wk_response)."""
+    return np.abs(wk_response(f))
+
+
+def wk_response(f):
+    """W_k(2 pi i f) of ISO 2631-1 Annex A (Table A.2 parameters), written independently of the crate:
     band limit (high pass 0.4 Hz, low pass 100 Hz, Q = 1/sqrt 2), a-v transition
     (f3 = f4 = 12.5 Hz, Q4 = 0.63) and upward step (f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91)."""
     s = 2j * np.pi * np.asarray(f, dtype=float)
@@ -27,7 +32,7 @@ def wk(f):
     low = w2**2 / (s**2 + w2 / q1 * s + w2**2)
     transition = (s + w3) * w4**2 / ((s**2 + w4 / 0.63 * s + w4**2) * w3)
     step = (s**2 + w5 / 0.91 * s + w5**2) / (s**2 + w6 / 0.91 * s + w6**2)
-    return np.abs(high * low * transition * step)
+    return high * low * transition * step
 
 
 def test_wk_formula_matches_the_table():
