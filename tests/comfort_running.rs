@@ -72,7 +72,7 @@ fn exact_running_rms_of_a_sine_is_the_closed_form() {
         let omega = 2.0 * PI * f;
         let (w_abs, phase, fhat) = steady_filter(weighting, omega, AMPLITUDE);
         let b = w_abs * AMPLITUDE;
-        for dt in [1e-3, 0.023, 0.37] {
+        for dt in [1e-3_f64, 0.023, 0.37] {
             let mut stepper = ComfortStepper::new(sine_system(omega, weighting));
             let mut state = DVector::zeros(stepper.system().states());
             state[1] = AMPLITUDE;
@@ -172,8 +172,8 @@ fn integrated_running_rms_of_a_sine_is_the_closed_form() {
         let mut sampled_max: f64 = 0.0;
         for k in 0..240 {
             let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-            let f = |t: f64, x: &[f64], dx: &mut [f64]| model.derivatives(t, x, &road, dx);
-            solver.integrate(f, t0, t1, &mut x).unwrap();
+            let rhs = |t: f64, x: &[f64], dx: &mut [f64]| model.derivatives(t, x, &road, dx);
+            solver.integrate(rhs, t0, t1, &mut x).unwrap();
             let got = figure(Figure::RunningRms, t1, &x);
             let expected = steady_e(b, omega, phase, t1).sqrt();
             assert!(
