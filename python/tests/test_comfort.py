@@ -7,8 +7,8 @@ import pytest
 from conftest import Slave
 
 COMFORT = [
-    "comfort.body.a_w", "comfort.body.a_w_rms", "comfort.body.mtvv", "comfort.body.vdv",
-    "comfort.body.a_rms", "tire.force_rms", "suspension.travel_accumulated",
+    "comfort.body.a_w", "comfort.body.a_w_rms", "comfort.body.running_rms", "comfort.body.mtvv",
+    "comfort.body.vdv", "comfort.body.a_rms", "tire.force_rms", "suspension.travel_accumulated",
     "suspension.travel_max_jounce", "suspension.travel_max_rebound",
 ]
 STATISTICS = COMFORT[1:]
