@@ -541,6 +541,18 @@ fn rust_module(id: &str, guid: &str, xml: &str, vars: &[Var], step: f64) -> Stri
         slots[v.vr as usize] = i as u16;
     }
     writeln!(m, "    ];\n    static SLOT_OF_VR: &[u16] = &{slots:?};").unwrap();
+    m.push_str(&access_table(vars, max_vr));
+    let computed: Vec<String> = vars
+        .iter()
+        .filter(|v| v.kind == "Real" && matches!(v.causality.as_str(), "output" | "local"))
+        .map(|v| v.vr.to_string())
+        .collect();
+    writeln!(
+        m,
+        "    static COMPUTED_REALS: &[u32] = &[{}];",
+        computed.join(", ")
+    )
+    .unwrap();
     let marker = fnv1a(guid.as_bytes());
     let strings: Vec<String> = vars
         .iter()
@@ -554,9 +566,38 @@ fn rust_module(id: &str, guid: &str, xml: &str, vars: &[Var], step: f64) -> Stri
     .unwrap();
     writeln!(
         m,
-        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, marker: {marker:#018x}, xml: XML, variables: VARIABLES, slot_of_vr: SLOT_OF_VR, default_step_size: {step:?}, string_starts: STRING_STARTS }};\n}}\n"
+        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, marker: {marker:#018x}, xml: XML, variables: VARIABLES, slot_of_vr: SLOT_OF_VR, access: ACCESS, computed_reals: COMPUTED_REALS, default_step_size: {step:?}, string_starts: STRING_STARTS }};\n}}\n"
     )
     .unwrap();
+    m
+}
+
+/// `ACCESS`: by value reference (dense, 0..=max vr), what fmi2Get*/fmi2Set* check of a
+/// variable, so that the hot path is one indexed load and a few compares: its slot, type,
+/// whether it is an input (the only variables a set call writes without more checks) or
+/// computed by the slave (outputs and locals), and its [min, max] (infinite where the XML
+/// declares none). Unused value references have `kind: None`.
+fn access_table(vars: &[Var], max_vr: usize) -> String {
+    let bound = |b: Option<f64>, none: &str| b.map_or(none.to_string(), |x| format!("{x:?}"));
+    let mut rows = vec![
+        "Access { slot: u16::MAX, kind: None, input: false, computed: false, min: f64::NAN, max: f64::NAN }".to_string();
+        max_vr + 1
+    ];
+    for (i, v) in vars.iter().enumerate() {
+        rows[v.vr as usize] = format!(
+            "Access {{ slot: {i}, kind: Some(Kind::{}), input: {}, computed: {}, min: {}, max: {} }}",
+            v.kind,
+            v.causality == "input",
+            matches!(v.causality.as_str(), "output" | "local"),
+            bound(v.min, "f64::NEG_INFINITY"),
+            bound(v.max, "f64::INFINITY"),
+        );
+    }
+    let mut m = String::from("    static ACCESS: &[Access] = &[\n");
+    for row in rows {
+        writeln!(m, "        {row},").unwrap();
+    }
+    m.push_str("    ];\n");
     m
 }
 

@@ -35,10 +35,10 @@ pub unsafe fn do_step<S: Slave>(
         call::<S>(
             c,
             "fmi2DoStep",
-            || {
+            move || {
                 format!("currentCommunicationPoint = {current_communication_point}, communicationStepSize = {step_size}, noSetFMUStatePriorToCurrentPoint = {_no_set_fmu_state_prior}")
             },
-            |inst| {
+            move |inst| {
                 inst.require("fmi2DoStep", phase::STEP_COMPLETE)?;
                 check_step(inst, current_communication_point, step_size)?;
                 if inst.log.wants_calls() {

@@ -25,8 +25,8 @@ unsafe fn get<S: Slave, T: std::fmt::Display>(
         call::<S>(
             c,
             function,
-            || trace::named::<f64>(S::description(), vr, None, n),
-            |inst| {
+            move || trace::named::<f64>(S::description(), vr, None, n),
+            move |inst| {
                 inst.require(function, phase::READABLE)?;
                 let vrs = slice(vr, n, "vr")?;
                 let out = slice_mut(out, n, "value")?;
@@ -89,24 +89,63 @@ unsafe fn set<S: Slave, T: Copy + std::fmt::Display>(
         call::<S>(
             c,
             function,
-            || trace::named(S::description(), vr, Some(values), n),
-            |inst| {
+            move || trace::named(S::description(), vr, Some(values), n),
+            move |inst| {
                 inst.require(function, phase::SETTABLE)?;
                 let vrs = slice(vr, n, "vr")?;
                 let values = slice(values, n, "value")?;
-                if check_writes(inst, kind, vrs, values, convert)? {
-                    return set_carefully(inst, kind, vrs, values, convert);
+                // The hot path: inputs of this type, in [min, max], of ordinary magnitude
+                // (settable in every state `require` let through): one table load each.
+                if plain_input_writes::<S, T>(kind, vrs, values, convert) {
+                    for (vr, value) in vrs.iter().zip(values) {
+                        let slot = S::description().access[*vr as usize].slot as usize;
+                        inst.write_input(slot, convert(*value));
+                    }
+                    return Ok(Status::Ok);
                 }
-                // The hot path: inputs of ordinary magnitude, which change no parameter.
-                for (vr, value) in vrs.iter().zip(values) {
-                    let (slot, _) = inst.variable(*vr, kind)?;
-                    let retune = inst.write(slot, convert(*value));
-                    debug_assert!(!retune, "an input needs no retuning");
-                }
-                Ok(Status::Ok)
+                set_checked(inst, kind, vrs, values, convert)
             },
         )
     }
+}
+
+/// Whether every value goes to an input of `kind` and is in its [min, max] and of ordinary
+/// magnitude (the set call's common case, checked from the generated access table).
+#[inline(always)]
+fn plain_input_writes<S: Slave, T: Copy>(
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+    convert: impl Fn(T) -> f64 + Copy,
+) -> bool {
+    let description = S::description();
+    vrs.iter().zip(values).all(|(vr, value)| {
+        description
+            .access(*vr)
+            .is_some_and(|a| a.plain_input_write(kind, convert(*value), HUGE_INPUT))
+    })
+}
+
+/// A set call beyond the hot path: every check with its message (a refusal changes nothing),
+/// then the writes (parameters, start values, huge inputs).
+#[cold]
+#[inline(never)]
+fn set_checked<S: Slave, T: Copy>(
+    inst: &mut Instance<S>,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+    convert: impl Fn(T) -> f64 + Copy,
+) -> Outcome {
+    if check_writes(inst, kind, vrs, values, convert)? {
+        return set_carefully(inst, kind, vrs, values, convert);
+    }
+    for (vr, value) in vrs.iter().zip(values) {
+        let (slot, _) = inst.variable(*vr, kind)?;
+        let retune = inst.write(slot, convert(*value));
+        debug_assert!(!retune, "an input needs no retuning");
+    }
+    Ok(Status::Ok)
 }
 
 /// Writes checked values of which one is not an input or is huge. A parameter change during
@@ -188,8 +227,8 @@ pub unsafe fn get_real<S: Slave>(
         call::<S>(
             c,
             "fmi2GetReal",
-            || trace::named::<f64>(S::description(), vr, None, n),
-            |inst| {
+            move || trace::named::<f64>(S::description(), vr, None, n),
+            move |inst| {
                 inst.require("fmi2GetReal", phase::READABLE)?;
                 let vrs = slice(vr, n, "vr")?;
                 let out = slice_mut(value, n, "value")?;

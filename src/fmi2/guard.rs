@@ -31,6 +31,7 @@ unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a mut Instance<S>
 /// # Safety
 /// `c` may be any pointer (it is looked up in the registry); the master must not call into the
 /// same instance from two threads at once (FMI 2.0 section 2.1.1).
+#[inline(always)]
 pub unsafe fn call<S: Slave>(
     c: fmi2Component,
     function: &str,
@@ -50,8 +51,9 @@ pub unsafe fn call<S: Slave>(
     run(instance, function, body)
 }
 
-/// Runs `body`, containing panics and reporting refusals.
-#[inline]
+/// Runs `body`, containing panics and reporting refusals (inlined into each FMI function:
+/// its closures then live in registers, not in a frame built for the traced path).
+#[inline(always)]
 fn run<S: Slave>(
     instance: &mut Instance<S>,
     function: &str,

@@ -120,13 +120,16 @@ pub struct Instance<S: Slave> {
     pub slave: Option<S>,
     /// FMU states handed out to the master and not freed yet, by the address handed out.
     pub snapshots: HashMap<usize, Box<super::snapshot::Snapshot>>,
-    /// The slave's state and the continuous inputs (in the order of `lines`) before the step in
-    /// progress, to roll it back.
+    /// The slave's state before the step in progress, to roll it back.
     before_step: Vec<f64>,
-    values_before: Vec<f64>,
+    /// The continuous inputs (in the order of `lines`) moved along their lines over the step
+    /// in progress; once they are in `values`, the values they replaced (to roll back).
+    moved: Vec<f64>,
     /// Value references of the Real outputs and locals (checked after every step), and room
     /// for their values.
-    computed: Vec<u32>,
+    computed: &'static [u32],
+    /// Room for their values, allocated the first time they are evaluated after a step (a
+    /// linear slave's bound usually spares that: less memory per instance).
     outputs_scratch: Vec<f64>,
     /// What the call being traced (logCalls) returned, for its message.
     pub returned: Option<String>,
@@ -208,14 +211,14 @@ fn is_computed(causality: Causality) -> bool {
 }
 
 /// The name of the first of the outputs `computed` that `slave` does not evaluate to a finite
-/// number with these values and input derivatives; `out` is room for them all.
+/// number with these values and input derivatives; `out` is room for them all (sized here).
 #[inline]
 fn first_non_finite_output<S: Slave>(
     slave: &S,
     values: &[f64],
     derivatives: &[Option<f64>],
     computed: &[u32],
-    out: &mut [f64],
+    out: &mut Vec<f64>,
 ) -> Option<&'static str> {
     let inputs = Inputs {
         description: S::description(),
@@ -226,6 +229,7 @@ fn first_non_finite_output<S: Slave>(
     if slave.outputs_surely_finite(&inputs) {
         return None;
     }
+    out.resize(computed.len(), 0.0);
     if slave.evaluate_into(computed, &inputs, out) && out.iter().all(|y| y.is_finite()) {
         return None;
     }
@@ -235,17 +239,6 @@ fn first_non_finite_output<S: Slave>(
         .find(|vr| !slave.evaluate(**vr, &inputs).is_some_and(f64::is_finite))
         .and_then(|vr| description.variable(*vr))
         .map(|v| v.name)
-}
-
-/// Value references of the Real outputs and locals.
-fn computed_reals(description: &ModelDescription) -> Vec<u32> {
-    description
-        .variables
-        .iter()
-        .filter(|v| v.kind == Kind::Real)
-        .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
-        .map(|v| v.value_reference)
-        .collect()
 }
 
 /// Slots of the continuous Real inputs and of the inputs that are their rates.
@@ -280,9 +273,9 @@ impl<S: Slave> Instance<S> {
             slave: None,
             snapshots: HashMap::new(),
             before_step: Vec::new(),
-            values_before: vec![0.0; input_lines::<S>().len()],
-            computed: computed_reals(description),
-            outputs_scratch: vec![0.0; computed_reals(description).len()],
+            moved: vec![0.0; input_lines::<S>().len()],
+            computed: description.computed_reals,
+            outputs_scratch: Vec::new(),
             returned: None,
             lines: input_lines::<S>(),
             strings: super::strings::Strings::new(description),
@@ -422,6 +415,14 @@ impl<S: Slave> Instance<S> {
         }
     }
 
+    /// Writes a checked value of the input in `slot` (its derivative set by
+    /// fmi2SetRealInputDerivatives no longer applies).
+    #[inline(always)]
+    pub fn write_input(&mut self, slot: usize, value: f64) {
+        self.values[slot] = value;
+        self.derivatives[slot] = None;
+    }
+
     /// Tunable parameters changed during the simulation: rebuilds the slave from the current
     /// values and moves its dynamic state over. On failure the slave and the values are left as
     /// they were (`previous` are the values before the change) and the reason is returned.
@@ -470,17 +471,21 @@ impl<S: Slave> Instance<S> {
         ))
     }
 
-    /// Checks that the continuous inputs moved along their lines by `dt` stay finite; `Err`
-    /// names the first that would not.
+    /// The continuous inputs moved along their lines by `dt`, into `moved` (a held input, a
+    /// rate input itself say, stays); `Err` names the first that would not be finite.
     #[inline]
-    pub fn moved_inputs(&self, dt: f64) -> Result<(), String> {
-        for &(slot, rate) in &self.lines {
-            let slope = match (self.derivatives[slot], rate) {
+    fn move_inputs(&mut self, dt: f64) -> Result<(), String> {
+        let (values, derivatives) = (&self.values, &self.derivatives);
+        for (moved, &(slot, rate)) in self.moved.iter_mut().zip(&self.lines) {
+            let slope = match (derivatives[slot], rate) {
                 (Some(derivative), _) => derivative,
-                (None, Some(rate)) => self.values[rate],
-                (None, None) => continue,
+                (None, Some(rate)) => values[rate],
+                (None, None) => {
+                    *moved = values[slot];
+                    continue;
+                }
             };
-            let moved = self.values[slot] + slope * dt;
+            *moved = values[slot] + slope * dt;
             if !moved.is_finite() {
                 let name = S::description().variables[slot].name;
                 return Err(format!(
@@ -491,17 +496,11 @@ impl<S: Slave> Instance<S> {
         Ok(())
     }
 
-    /// Inputs move along their lines during a step (checked by `moved_inputs`).
+    /// Exchanges the inputs in `values` with `moved` (forth after a step, back to roll it back).
     #[inline]
-    pub fn advance_inputs(&mut self, dt: f64) {
-        let (values, derivatives) = (&mut self.values, &self.derivatives);
-        for &(slot, rate) in &self.lines {
-            let slope = match (derivatives[slot], rate) {
-                (Some(derivative), _) => derivative,
-                (None, Some(rate)) => values[rate],
-                (None, None) => continue, // a held input (a rate input itself, say)
-            };
-            values[slot] += slope * dt;
+    fn swap_moved_inputs(&mut self) {
+        for (moved, &(slot, _)) in self.moved.iter_mut().zip(&self.lines) {
+            std::mem::swap(moved, &mut self.values[slot]);
         }
     }
 
@@ -510,7 +509,7 @@ impl<S: Slave> Instance<S> {
     /// state and the inputs are put back and the reason is returned.
     #[inline]
     pub fn transaction(&mut self, dt: f64) -> Result<(), String> {
-        self.moved_inputs(dt)?;
+        self.move_inputs(dt)?;
         let slave = self.slave.as_mut().expect("configured before the step");
         slave.save_state_into(&mut self.before_step);
         let inputs = Inputs {
@@ -523,10 +522,7 @@ impl<S: Slave> Instance<S> {
             self.roll_back(false);
             return Err(reason);
         }
-        for (saved, &(slot, _)) in self.values_before.iter_mut().zip(&self.lines) {
-            *saved = self.values[slot];
-        }
-        self.advance_inputs(dt);
+        self.swap_moved_inputs();
         match self.non_finite_output() {
             None => Ok(()),
             Some(name) => {
@@ -540,9 +536,7 @@ impl<S: Slave> Instance<S> {
     #[cold]
     fn roll_back(&mut self, inputs_moved: bool) {
         if inputs_moved {
-            for (saved, &(slot, _)) in self.values_before.iter().zip(&self.lines) {
-                self.values[slot] = *saved;
-            }
+            self.swap_moved_inputs();
         }
         if let Some(slave) = self.slave.as_mut() {
             // The state was saved from this very slave a moment ago: it fits.
@@ -559,7 +553,7 @@ impl<S: Slave> Instance<S> {
             slave,
             &self.values,
             &self.derivatives,
-            &self.computed,
+            self.computed,
             &mut self.outputs_scratch,
         )
     }
@@ -572,8 +566,8 @@ impl<S: Slave> Instance<S> {
         values: &[f64],
         derivatives: &[Option<f64>],
     ) -> Option<&'static str> {
-        let mut out = vec![0.0; self.computed.len()];
-        first_non_finite_output(slave, values, derivatives, &self.computed, &mut out)
+        let mut out = Vec::new();
+        first_non_finite_output(slave, values, derivatives, self.computed, &mut out)
     }
 
     /// Back to the state just after fmi2Instantiate.

@@ -113,12 +113,14 @@ pub struct LinearSlave<B: LinearBinding> {
     comfort_figures: Vec<(u32, usize, Figure)>,
     comfort: Option<ComfortRun>,
     x: DVector<f64>,
-    h: Vec<f64>,
-    r: Vec<f64>,
     _binding: PhantomData<B>,
 }
 
 const NO_ROW: u16 = u16::MAX;
+
+/// Most road inputs a linear model may have (the half and roll cars have two; the built-in
+/// road serves at most four).
+const MAX_ROAD_INPUTS: usize = 4;
 
 /// Output derivatives served from precomputed rows (maxOutputDerivativeOrder); higher orders
 /// are formed on demand.
@@ -166,34 +168,6 @@ impl<B: LinearBinding> Kernel for Evaluate<'_, B> {
             }
         }
         true
-    }
-}
-
-/// Sum of |z_i| over z = [x; h; r], at least the largest (NaN or infinite if one is).
-struct Magnitude<'a> {
-    x: &'a [f64],
-    road: &'a [LineSlots],
-    inputs: &'a Inputs<'a>,
-}
-
-impl Kernel for Magnitude<'_> {
-    type Output = f64;
-    #[inline(always)]
-    fn state(&self) -> &[f64] {
-        self.x
-    }
-    #[inline(always)]
-    fn inputs(&self) -> usize {
-        self.road.len()
-    }
-    #[inline(always)]
-    fn road(&self, j: usize) -> (f64, f64) {
-        self.inputs.line_at(self.road[j])
-    }
-    #[inline(always)]
-    fn body(self, z: &[f64], _states: usize, width: usize) -> f64 {
-        // The sum bounds the largest and, unlike f64::max, keeps a NaN or an infinity.
-        z[..width].iter().fold(0.0, |m: f64, v| m + v.abs())
     }
 }
 
@@ -288,16 +262,26 @@ impl<B: LinearBinding> LinearSlave<B> {
         let max_vr = setup.outputs.iter().map(|(vr, _)| *vr).max().unwrap_or(0);
         let mut row_of_vr = vec![NO_ROW; max_vr as usize + 1];
         let mut base: Vec<DVector<f64>> = Vec::new();
+        let mut rows_of: Vec<(u32, DVector<f64>)> = Vec::with_capacity(setup.outputs.len());
         for (vr, observation) in &setup.outputs {
             let row = OutputRow::new(&setup.system, space, observation).augmented();
-            match row_of_vr[*vr as usize] {
-                NO_ROW => {
-                    row_of_vr[*vr as usize] = base.len() as u16;
-                    base.push(row);
-                }
-                // A value reference declared twice: the later observation wins, as before.
-                existing => base[existing as usize] = row,
+            // A value reference declared twice: the later observation wins, as before.
+            match rows_of.iter_mut().find(|(v, _)| v == vr) {
+                Some(existing) => existing.1 = row,
+                None => rows_of.push((*vr, row)),
             }
+        }
+        // Outputs with the same row (the zero rows of the switched-off nonlinear elements,
+        // a state that is also an output) share it: less memory per instance (issue 13).
+        for (vr, row) in rows_of {
+            let index = match base.iter().position(|b| *b == row) {
+                Some(i) => i,
+                None => {
+                    base.push(row);
+                    base.len() - 1
+                }
+            };
+            row_of_vr[vr as usize] = index as u16;
         }
         let mut rows = Vec::new();
         base.iter()
@@ -426,6 +410,11 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             false => None,
         };
         let m = setup.system.inputs();
+        if m > MAX_ROAD_INPUTS {
+            return Err(format!(
+                "the model has {m} road inputs, more than the {MAX_ROAD_INPUTS} supported"
+            ));
+        }
         let width = augmented.ncols();
         Ok(LinearSlave {
             output_bound: row_bound(&rows, outputs, width),
@@ -443,8 +432,6 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             comfort_figures: setup.comfort.figures,
             comfort,
             x,
-            h: vec![0.0; m],
-            r: vec![0.0; m],
             _binding: PhantomData,
         })
     }
@@ -470,22 +457,28 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         if self.comfort.is_some() {
             return false;
         }
-        let z = dispatch(Magnitude {
-            x: self.x.as_slice(),
-            road: &self.road,
-            inputs,
+        // Sum of |z_i| over z = [x; h; r] (at least the largest; NaN or infinite if one is).
+        let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
+        let z = self.road.iter().fold(x, |s, slots| {
+            let (h, r) = inputs.line_at(*slots);
+            s + h.abs() + r.abs()
         });
         z.is_finite() && z * self.output_bound <= FINITE_BOUND
     }
 
+    #[inline]
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        for (j, slots) in self.road.iter().enumerate() {
-            (self.h[j], self.r[j]) = inputs.line_at(*slots);
+        // The road lines on the stack (no per-instance buffers).
+        let (mut h, mut r) = ([0.0; MAX_ROAD_INPUTS], [0.0; MAX_ROAD_INPUTS]);
+        let m = self.road.len().min(MAX_ROAD_INPUTS);
+        for (j, slots) in self.road[..m].iter().enumerate() {
+            (h[j], r[j]) = inputs.line_at(*slots);
         }
+        let (h, r) = (&h[..m], &r[..m]);
         // A transaction: the state changes only when the step succeeds.
         match &mut self.comfort {
-            None => self.stepper.advance(&mut self.x, &self.h, &self.r, dt),
-            Some(run) => run.advance(&mut self.x, &self.h, &self.r, dt),
+            None => self.stepper.advance(&mut self.x, h, r, dt),
+            Some(run) => run.advance(&mut self.x, h, r, dt),
         }
     }
 

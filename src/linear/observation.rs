@@ -77,23 +77,29 @@ impl OutputRow {
             r: o.hdot.clone(),
         };
         row.x.rows_mut(0, n).zip_apply(&o.q, |a, b| *a += b);
-        row.add_velocity(system, space, &o.qdot);
-        // q'' = M^-1 (F_h h + F_hdot r - C q' - K q)
-        let g = space.mass_inverse.transpose() * &o.qddot;
-        row.x
-            .rows_mut(0, n)
-            .zip_apply(&(-system.stiffness.transpose() * &g), |a, b| *a += b);
-        row.add_velocity(system, space, &(-system.damping.transpose() * &g));
-        row.h += system.input_stiffness.transpose() * &g;
-        row.r += system.input_damping.transpose() * &g;
+        row.add_velocity(space, &o.qdot);
+        // q'' = M^-1 (F_h h + F_hdot r - C q' - K q); most outputs weigh no acceleration,
+        // and their rows skip these products (which would add zeros).
+        if o.qddot.iter().any(|w| *w != 0.0) {
+            let g = space.mass_inverse.tr_mul(&o.qddot);
+            row.x
+                .rows_mut(0, n)
+                .zip_apply(&(-system.stiffness.tr_mul(&g)), |a, b| *a += b);
+            row.add_velocity(space, &(-system.damping.tr_mul(&g)));
+            row.h += system.input_stiffness.tr_mul(&g);
+            row.r += system.input_damping.tr_mul(&g);
+        }
         row
     }
 
-    /// Adds b . q' with q' = w + M^-1 F_hdot h.
-    fn add_velocity(&mut self, system: &SecondOrderSystem, space: &StateSpace, b: &DVector<f64>) {
-        let n = system.dofs();
+    /// Adds b . q' with q' = w + M^-1 F_hdot h (nothing for b = 0).
+    fn add_velocity(&mut self, space: &StateSpace, b: &DVector<f64>) {
+        if b.iter().all(|w| *w == 0.0) {
+            return;
+        }
+        let n = b.len();
         self.x.rows_mut(n, n).zip_apply(b, |a, b| *a += b);
-        self.h += (&space.mass_inverse * &system.input_damping).transpose() * b;
+        self.h += space.mass_inverse_input_damping.tr_mul(b);
     }
 
     /// y for state x and inputs (h, r).

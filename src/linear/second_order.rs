@@ -50,6 +50,9 @@ pub struct StateSpace {
     pub b: DMatrix<f64>,
     /// M^-1
     pub mass_inverse: DMatrix<f64>,
+    /// M^-1 F_hdot (the road-rate part of q' = w + M^-1 F_hdot h), formed once for the
+    /// output rows.
+    pub mass_inverse_input_damping: DMatrix<f64>,
 }
 
 impl SecondOrderSystem {
@@ -100,7 +103,12 @@ impl SecondOrderSystem {
         b.view_mut((0, 0), (n, m)).copy_from(&minv_fhd);
         b.view_mut((n, 0), (n, m))
             .copy_from(&(&mass_inverse * &self.input_stiffness - &minv_c * &minv_fhd));
-        StateSpace { a, b, mass_inverse }
+        StateSpace {
+            a,
+            b,
+            mass_inverse,
+            mass_inverse_input_damping: minv_fhd,
+        }
     }
 
     /// Undamped natural frequencies [rad/s], ascending, with mass-normalized mode shapes
