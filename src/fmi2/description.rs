@@ -174,3 +174,55 @@ impl ModelDescription {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generated::ALL;
+
+    /// The generated access table says of every value reference what the variable table says
+    /// (slot, type, input, computed, bounds infinite where none is declared) and has no entry
+    /// for an unused one; the computed list is exactly the Real outputs and locals. A plain
+    /// input write is refused out of [min, max], for NaN and infinities, and above `huge`.
+    #[test]
+    fn access_table_agrees_with_the_variables() {
+        for d in ALL {
+            let mut used = vec![false; d.access.len()];
+            for (slot, v) in d.variables.iter().enumerate() {
+                let a = d.access(v.value_reference).expect("an entry per variable");
+                used[v.value_reference as usize] = true;
+                assert_eq!(a.slot as usize, slot, "{} {}", d.model_identifier, v.name);
+                assert_eq!(a.kind, Some(v.kind));
+                assert_eq!(a.input, v.causality == Causality::Input);
+                let computed = matches!(v.causality, Causality::Output | Causality::Local);
+                assert_eq!(a.computed, computed);
+                assert_eq!(a.min, v.min.unwrap_or(f64::NEG_INFINITY));
+                assert_eq!(a.max, v.max.unwrap_or(f64::INFINITY));
+                if a.input && v.kind == Kind::Real {
+                    let inside = v.start.unwrap_or(0.0).clamp(a.min, a.max);
+                    assert!(a.plain_input_write(Kind::Real, inside, 1e100));
+                    assert!(!a.plain_input_write(Kind::Integer, inside, 1e100));
+                    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e101] {
+                        assert!(!a.plain_input_write(Kind::Real, bad, 1e100), "{bad}");
+                    }
+                    if let Some(max) = v.max {
+                        assert!(!a.plain_input_write(Kind::Real, max + max.abs() + 1.0, 1e100));
+                    }
+                }
+            }
+            for (vr, used) in used.iter().enumerate() {
+                if !used {
+                    assert!(d.access[vr].kind.is_none() && !d.access[vr].input);
+                }
+            }
+            let computed: Vec<u32> = d
+                .variables
+                .iter()
+                .filter(|v| v.kind == Kind::Real)
+                .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
+                .map(|v| v.value_reference)
+                .collect();
+            assert_eq!(d.computed_reals, computed.as_slice());
+        }
+    }
+}
