@@ -53,7 +53,7 @@
     <ScalarVariable name="comfort.enabled" valueReference="50" causality="parameter" variability="fixed" description="Compute the comfort statistics (comfort.*, tire.force_rms, suspension.travel_*; issue 10) exactly over each step, with the ISO 2631-1 W_k filter appended to the state. Off: the bare exact step, those outputs 0">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static tire load (m_s + m_u) g">
+    <ScalarVariable name="gravity" valueReference="300" causality="parameter" variability="fixed" description="g: gravitational acceleration, for the static road load m_s g (tire.total_force and the comfort figures against the static load)">
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="comfort.body.a_w" valueReference="60" causality="output" variability="continuous" initial="calculated" description="a_w: body.a weighted with ISO 2631-1 W_k (Annex A), the filter state integrated with the body; 0 while comfort.enabled is false">
@@ -152,11 +152,14 @@
     <ScalarVariable name="suspension.friction_force" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Dry friction force at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking; 0 in the linear variant">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the suspension (stick), else 0 (always 0 without friction.force)">
-      <Real unit="1"/>
+    <ScalarVariable name="friction.sticking" valueReference="222" causality="output" variability="discrete" initial="calculated" description="true while dry friction locks the suspension (stick), false while it slips (always false without friction.force); a discrete output: its value at each communication point">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="suspension.dissipated_energy" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Energy dissipated since the start by the nonlinear damper, the dry friction and the tire damping (integrated with the state); 0 in the linear variant">
       <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.total_force" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Total vertical load on the road (the suspension stands on it: no tire), positive in compression: the static load m_s g (sprung_mass gravity) plus tire.force; negative where the road would have to pull (the lift-off margin's sign)">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- @fragment road_source.xml -->
   </ModelVariables>
@@ -189,6 +192,7 @@
       <Unknown name="suspension.friction_force" dependencies="road.h road.h_dot"/>
       <Unknown name="friction.sticking" dependencies=""/>
       <Unknown name="suspension.dissipated_energy" dependencies=""/>
+      <Unknown name="tire.total_force" dependencies="road.h road.h_dot"/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

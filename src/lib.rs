@@ -13,6 +13,7 @@
 
 pub mod analysis;
 pub mod comfort;
+pub mod csv_table;
 pub mod fmi2;
 pub mod fmus;
 pub mod integrate;

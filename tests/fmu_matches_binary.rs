@@ -119,7 +119,10 @@ fn exactly_the_declared_variables_are_settable_before_initialization() {
     for model in all_models() {
         let xml = packaged_xml(model);
         let import = import(model);
-        for v in declared(&xml).iter().filter(|v| v.kind == "Real") {
+        for v in declared(&xml)
+            .iter()
+            .filter(|v| v.kind == "Real" || v.kind == "Boolean")
+        {
             // a fresh instance each time: a refused call puts the instance in the Error state
             let mut instance = import.instantiate_cs("set", false, false).unwrap();
             let value = if v.start.is_some() {
@@ -127,7 +130,10 @@ fn exactly_the_declared_variables_are_settable_before_initialization() {
             } else {
                 0.0
             };
-            let result = instance.set_real(&[v.vr], &[value]);
+            let result = match v.kind.as_str() {
+                "Real" => instance.set_real(&[v.vr], &[value]),
+                _ => instance.set_boolean(&[v.vr], &[i32::from(value != 0.0)]),
+            };
             assert_eq!(
                 result.is_ok(),
                 settable_before_init(v),
@@ -194,6 +200,10 @@ fn undeclared_dependencies_have_zero_directional_derivative() {
                 .collect();
             let out = &vars[index - 1];
             assert_eq!(out.causality, "output");
+            if out.kind != "Real" {
+                // A Boolean output has no derivative: refused (the layer's own tests).
+                continue;
+            }
             for (input_index, input_vr) in &inputs {
                 let mut dv = [f64::NAN];
                 instance

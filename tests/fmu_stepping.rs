@@ -128,6 +128,7 @@ fn outputs(import: &fmi::fmi2::import::Fmi2Import) -> Vec<u32> {
         .variables
         .iter()
         .filter(|v| v.causality == fmi::fmi2::schema::Causality::Output)
+        .filter(|v| matches!(v.elem, fmi::fmi2::schema::ScalarVariableElement::Real(_)))
         .map(|v| v.value_reference)
         .collect()
 }

@@ -255,7 +255,7 @@ fn lift_off_flight_and_landing() {
     let total = |t: f64, x: &[f64]| {
         let (h, s) = road(t);
         car.output(
-            Output::TireTotalForce,
+            Output::TireTotalForce(car.wheel.unwrap().tire.static_load),
             t,
             x,
             &Road {

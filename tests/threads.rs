@@ -18,6 +18,15 @@ unsafe impl Send for Handed {}
 const STEPS: usize = 400;
 const DT: f64 = 2.5e-3;
 
+/// Whether `vr` of model `id` is a Real (the Boolean outputs are read with fmi2GetBoolean).
+fn is_real(id: &str, vr: u32) -> bool {
+    ride_comfort::generated::ALL
+        .iter()
+        .find(|d| d.model_identifier == id)
+        .and_then(|d| d.variable(vr))
+        .is_some_and(|v| v.kind == ride_comfort::fmi2::description::Kind::Real)
+}
+
 fn packaged() -> Vec<Fmu> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
     ride_comfort::generated::ALL
@@ -27,7 +36,7 @@ fn packaged() -> Vec<Fmu> {
 }
 
 /// Every height input on a ramp of 0.01 per second (its `_dot` rate input at 0.01), steps
-/// `range` of the run, and returns every output after each step.
+/// `range` of the run, and returns every Real output after each step.
 fn drive(fmu: &Fmu, c: Component, range: std::ops::Range<usize>) -> Vec<f64> {
     let inputs: Vec<(u32, f64)> = fmu
         .variables
@@ -38,7 +47,7 @@ fn drive(fmu: &Fmu, c: Component, range: std::ops::Range<usize>) -> Vec<f64> {
     let outputs: Vec<u32> = fmu
         .variables
         .iter()
-        .filter(|v| v.causality == "output")
+        .filter(|v| v.causality == "output" && is_real(&fmu.id, v.vr))
         .map(|v| v.vr)
         .collect();
     let mut recorded = Vec::new();

@@ -170,6 +170,53 @@ def test_bad_road_parameters_are_refused(integers, reals, expected):
     s.fmu.freeInstance()
 
 
+VEHICLES = ("QuarterCar1DOF", "QuarterCar2DOF", "QuarterCar3DOF", "QuarterCarAbsorber",
+            "QuarterCarTire", "HalfCarPitch2DOF", "HalfCarPitch4DOF", "Roll1DOF", "Roll3DOF")
+
+
+def measured_run(model, name, steps=400):
+    """The vehicle on the measured profile `name` (road.source = 5) at 20 m/s for 0.8 s: the
+    first Real output (body.z or body.roll) at every step."""
+    s = RecordingSlave(model)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["road.source"]], [5])
+    s.fmu.setString([s.vr["road.measured.file"]], [name])
+    s.set(**{"road.speed": 20.0})
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    first = next(v.name for v in s.md.modelVariables if v.causality == "output" and v.type == "Real")
+    out = []
+    for _ in range(steps):
+        s.step(2e-3)
+        out.append(s.get(first)[0])
+    s.close()
+    return np.array(out)
+
+
+@pytest.mark.parametrize("model", VEHICLES)
+def test_measured_profile_by_name_is_the_one_shipped_in_resources(model):
+    """road.measured.file = "example_profile.csv" (relative): every vehicle FMU ships RoadProfile's
+    example profile in its resources/ and reads it from there; the run is bit for bit the one
+    with the absolute path of the same file, and the road moves the car."""
+    by_name = measured_run(model, "example_profile.csv")
+    absolute = ROOT / "fmus" / "RoadProfile" / "resources" / "example_profile.csv"
+    assert np.array_equal(by_name, measured_run(model, str(absolute)))
+    assert np.all(np.isfinite(by_name)) and np.max(np.abs(by_name)) > 1e-4, model
+
+
+def test_a_missing_relative_profile_is_refused_naming_the_resources_folder():
+    s = RecordingSlave("QuarterCar2DOF")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["road.source"]], [5])
+    s.fmu.setString([s.vr["road.measured.file"]], ["no_such_profile.csv"])
+    with pytest.raises(Exception):
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+    text = " ".join(s.log.errors())
+    assert "no_such_profile.csv" in text and "resources" in text, s.log.messages
+    s.fmu.freeInstance()
+
+
 def test_every_vehicle_runs_on_its_built_in_road():
     for model in ("QuarterCar1DOF", "QuarterCar3DOF", "QuarterCarAbsorber", "QuarterCarTire",
                   "HalfCarPitch2DOF", "Roll1DOF", "Roll3DOF"):
@@ -177,7 +224,7 @@ def test_every_vehicle_runs_on_its_built_in_road():
         s = vehicle(model, CLASS_C)
         for _ in range(200):
             s.step(2e-3)
-        outputs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+        outputs = [v.name for v in s.md.modelVariables if v.causality == "output" and v.type == "Real"]
         values = s.get(*outputs)
         assert all(np.isfinite(values)) and any(v != 0.0 for v in values), model
         s.close()

@@ -28,6 +28,15 @@ def bump_knots(t_end, h0=H0, length=LENGTH, speed=SPEED):
     return t, h
 
 
+def read(s, names):
+    """The outputs `names`: Reals with fmi2GetReal, the Boolean flags (friction.sticking,
+    tire.airborne) with fmi2GetBoolean as 0.0 / 1.0, in the order given."""
+    kinds = [s.var[n].type for n in names]
+    reals = iter(s.fmu.getReal([s.vr[n] for n, k in zip(names, kinds) if k == "Real"]))
+    flags = iter(s.fmu.getBoolean([s.vr[n] for n, k in zip(names, kinds) if k == "Boolean"]))
+    return [next(reals) if k == "Real" else float(next(flags)) for k in kinds]
+
+
 def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
     s = Slave(model)
     s.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
@@ -39,11 +48,11 @@ def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
         s.fmu.setBoolean([s.vr[name]], [value])
     s.fmu.enterInitializationMode()
     s.fmu.exitInitializationMode()
-    out = [s.get(*outputs)]
+    out = [read(s, outputs)]
     for i in range(len(t) - 1):
         s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
         s.step(DT)
-        out.append(s.get(*outputs))
+        out.append(read(s, outputs))
     s.close()
     return np.array(out)
 
@@ -133,11 +142,38 @@ def test_defaults_off_is_the_linear_model_bit_for_bit():
                                           "damper.asymmetry": 0.3},
                        t, h, names, booleans={"tire.unilateral": False})
     assert np.array_equal(plain, explicit)
-    # The nonlinear outputs report the linear variant's zeros.
+    # The nonlinear outputs report the linear variant's zeros (false for the flags), the total
+    # tire force the static load.
     s = Slave("QuarterCar2DOF").initialize()
-    assert s.get("suspension.stop_force", "suspension.friction_force", "tire.airborne",
-                 "tire.total_force") == [0.0] * 4
+    assert s.get("suspension.stop_force", "suspension.friction_force") == [0.0] * 2
+    assert s.fmu.getBoolean([s.vr["tire.airborne"], s.vr["friction.sticking"]]) == [False] * 2
+    assert s.get("tire.total_force") == [(250.0 + 25.0) * 9.81]
     s.close()
+
+
+@pytest.mark.parametrize("model,load", [("QuarterCar1DOF", 250.0), ("QuarterCar2DOF", 275.0)])
+@pytest.mark.parametrize("variant", ["linear", "bilinear", "unilateral"])
+def test_tire_total_force_is_the_static_load_plus_tire_force_in_every_variant(model, load, variant):
+    """tire.total_force = W + tire.force in the linear (exact) and nonlinear variants, W the
+    static load m g on the road of QuarterCar1DOF, (m_s + m_u) g of QuarterCar2DOF, with
+    gravity away from its default (3.71 m/s2): over Example 26.2's bump with a weak damper
+    (300 Ns/m) the bilateral QuarterCar2DOF tire pulls (total < 0: the lift-off margin's
+    sign), the unilateral one never does. Tolerance: round-off of W + F_z (1e-9 W)."""
+    if variant == "unilateral" and model == "QuarterCar1DOF":
+        pytest.skip("QuarterCar1DOF has no tire")
+    g = 3.71
+    t, h = bump_knots(0.6)
+    parameters = {"damping_coefficient": 300.0, "gravity": g}
+    if variant == "bilinear":
+        parameters["damper.kind"] = 1
+    booleans = {"tire.unilateral": True} if variant == "unilateral" else None
+    out = run_fmu(model, parameters, t, h, ["tire.total_force", "tire.force"], booleans=booleans)
+    total, force = out[:, 0], out[:, 1]
+    w = load * g
+    assert np.allclose(total, w + force, rtol=0, atol=1e-9 * w)
+    assert total[0] == w
+    if model == "QuarterCar2DOF":
+        assert (total.min() >= 0.0) == (variant == "unilateral"), total.min()
 
 
 def test_lift_off_and_landing():
@@ -391,7 +427,7 @@ def test_fmu_state_keeps_the_mode():
             s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
             s.time = t[i]
             s.step(DT)
-            out.append(s.get(*names))
+            out.append(read(s, names))
         return out
 
     drive(0, 60)  # on the bump, before the flight

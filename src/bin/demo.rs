@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::Causality;
+use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 use ride_comfort::models::quarter_car::QuarterCar2Dof;
 
@@ -116,13 +116,15 @@ impl Fmu {
     }
 
     /// Drives the FMU over `road(t, delay)` for `duration` s and returns the peak |value| of
-    /// each output, in declaration order, with names.
+    /// each Real output (the Boolean flags are read with fmi2GetBoolean), in declaration order,
+    /// with names.
     fn run(&mut self, road: impl Fn(f64, f64) -> f64, duration: f64) -> Result<Vec<(String, f64)>> {
         let inputs = self.road_inputs(SPEED)?;
         let vars = &self.import.model_description().model_variables.variables;
         let outputs: Vec<(String, u32)> = vars
             .iter()
             .filter(|v| v.causality == Causality::Output)
+            .filter(|v| matches!(v.elem, ScalarVariableElement::Real(_)))
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
         let mut peaks = vec![0.0f64; outputs.len()];

@@ -194,9 +194,11 @@ pub unsafe fn get_real<S: Slave>(
                 let vrs = slice(vr, n, "vr")?;
                 let out = slice_mut(value, n, "value")?;
                 // The usual call, a master reading outputs: all of them in one pass of the slave, which
-                // evaluates only Real outputs and locals (checked when it was configured).
+                // evaluates only Real outputs and locals (checked when it was configured) and
+                // Boolean outputs, which the loop below refuses.
                 if let Some(slave) = inst.slave.as_ref() {
-                    if slave.evaluate_into(vrs, &inst.inputs(), out) {
+                    let booleans = S::description().names_boolean_output(vrs);
+                    if !booleans && slave.evaluate_into(vrs, &inst.inputs(), out) {
                         finite(inst, vrs, out)?;
                         log_results(inst, out);
                         return Ok(Status::Ok);

@@ -92,6 +92,9 @@ pub struct ModelDescription {
     pub default_step_size: f64,
     /// (value reference, start) of every String variable.
     pub string_starts: &'static [(u32, &'static str)],
+    /// Value references of the Boolean outputs (evaluated by the slave as 0 or 1, served by
+    /// fmi2GetBoolean and refused by fmi2GetReal).
+    pub boolean_outputs: &'static [u32],
 }
 
 impl ModelDescription {
@@ -107,20 +110,30 @@ impl ModelDescription {
         self.slot(vr).map(|s| &self.variables[s])
     }
 
-    /// Checks that a binding evaluates only Real outputs and locals (what fmi2GetReal asks a
-    /// slave for): an error names the first value reference that is not one.
+    /// Checks that a binding evaluates only Real outputs and locals and Boolean outputs (what
+    /// fmi2GetReal and fmi2GetBoolean ask a slave for): an error names the first value
+    /// reference that is not one.
     pub fn check_evaluated(&self, vrs: impl IntoIterator<Item = u32>) -> Result<(), String> {
         for vr in vrs {
-            let ok = self.variable(vr).is_some_and(|v| {
-                v.kind == Kind::Real && matches!(v.causality, Causality::Output | Causality::Local)
+            let ok = self.variable(vr).is_some_and(|v| match v.kind {
+                Kind::Real => matches!(v.causality, Causality::Output | Causality::Local),
+                Kind::Boolean => v.causality == Causality::Output,
+                _ => false,
             });
             if !ok {
                 return Err(format!(
-                    "model binding evaluates value reference {vr}, which is not a Real output or local"
+                    "model binding evaluates value reference {vr}, which is not a Real output or local or a Boolean output"
                 ));
             }
         }
         Ok(())
+    }
+
+    /// Whether one of `vrs` is a Boolean output (which fmi2GetReal must refuse although the
+    /// slave evaluates it). One test of an empty list for a model without Boolean outputs.
+    #[inline]
+    pub fn names_boolean_output(&self, vrs: &[u32]) -> bool {
+        !self.boolean_outputs.is_empty() && vrs.iter().any(|vr| self.boolean_outputs.contains(vr))
     }
 
     /// Start values of every variable, by slot (NaN where no start value is defined).

@@ -24,6 +24,7 @@ pub mod road_profile;
 pub mod road_source;
 pub mod roll_1dof;
 pub mod roll_3dof;
+pub mod static_load;
 
 pub use linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 use ode_slave::OdeSlave;
@@ -33,7 +34,7 @@ use road_source::RoadSourced;
 // The slave types exported by the cdylib crates in `fmus/`; every vehicle with the built-in road.
 pub type QuarterCar1DOF = RoadSourced<
     either_slave::EitherSlave<
-        LinearSlave<quarter_car_1dof::QuarterCar1DofFmu>,
+        quarter_car_nonlinear::one_dof::Linear,
         OdeSlave<quarter_car_nonlinear::one_dof::QuarterCar1DofNonlinear>,
         quarter_car_nonlinear::one_dof::AllLinear,
     >,
@@ -41,7 +42,7 @@ pub type QuarterCar1DOF = RoadSourced<
 >;
 pub type QuarterCar2DOF = RoadSourced<
     either_slave::EitherSlave<
-        LinearSlave<quarter_car_2dof::QuarterCar2DofFmu>,
+        quarter_car_nonlinear::two_dof::Linear,
         OdeSlave<quarter_car_nonlinear::two_dof::QuarterCar2DofNonlinear>,
         quarter_car_nonlinear::two_dof::AllLinear,
     >,

@@ -56,6 +56,8 @@ impl LinearBinding for QuarterCar1DofFmu {
             .output(vr::SUSPENSION_FRICTION_FORCE, Observation::zero(1, 1))
             .output(vr::FRICTION_STICKING, Observation::zero(1, 1))
             .output(vr::SUSPENSION_DISSIPATED_ENERGY, Observation::zero(1, 1))
+            // Its dynamic part: the FMU adds the static load (`quarter_car_nonlinear::one_dof::Linear`).
+            .output(vr::TIRE_TOTAL_FORCE, car.tire_force())
             .calculated(vr::NATURAL_FREQUENCY_1, hz(car.natural_frequency()))
             .calculated(vr::DAMPING_RATIO, car.damping_ratio())
             .calculated(vr::OPTIMUM_DAMPING, car.optimum_damping())

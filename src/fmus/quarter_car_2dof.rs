@@ -67,7 +67,8 @@ impl LinearBinding for QuarterCar2DofFmu {
             .output(vr::SUSPENSION_FRICTION_FORCE, Observation::zero(2, 1))
             .output(vr::FRICTION_STICKING, Observation::zero(2, 1))
             .output(vr::SUSPENSION_DISSIPATED_ENERGY, Observation::zero(2, 1))
-            .output(vr::TIRE_TOTAL_FORCE, Observation::zero(2, 1))
+            // Its dynamic part: the FMU adds the static load (`quarter_car_nonlinear::two_dof::Linear`).
+            .output(vr::TIRE_TOTAL_FORCE, tire.force())
             .output(vr::TIRE_AIRBORNE, Observation::zero(2, 1))
             .output(vr::TIRE_TIME_WITHOUT_CONTACT, Observation::zero(2, 1))
             .calculated(vr::NATURAL_FREQUENCY_1, hz(omegas[0]))

@@ -2,7 +2,9 @@
 //! same model descriptions, integrated with event location by the ODE slave whenever one
 //! nonlinear element is on ([`one_dof::QuarterCar1DofNonlinear`],
 //! [`two_dof::QuarterCar2DofNonlinear`]); with all of them off ([`one_dof::AllLinear`],
-//! [`two_dof::AllLinear`]) the linear bindings step exactly, bit for bit as before.
+//! [`two_dof::AllLinear`]) the linear bindings step exactly, bit for bit as before, with the
+//! static load added to their dynamic tire force for `tire.total_force` ([`one_dof::Linear`],
+//! [`two_dof::Linear`]).
 
 use std::path::PathBuf;
 
@@ -12,6 +14,8 @@ use super::linear_slave::LinearBinding;
 use super::ode_slave::{OdeBinding, OdeSetup};
 use super::quarter_car_1dof::QuarterCar1DofFmu;
 use super::quarter_car_2dof::QuarterCar2DofFmu;
+use super::static_load::{PlusStatic, StaticLoads};
+use super::LinearSlave;
 use crate::comfort::{ComfortOutput, ComfortSpec, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
@@ -149,6 +153,26 @@ pub mod one_dof {
         }
     }
 
+    /// W = m_s g: the static load on the road (the suspension stands on it).
+    fn static_load(p: &Parameters) -> f64 {
+        p.sprung_mass * p.gravity
+    }
+
+    /// `tire.total_force` of the linear variant: W plus its `tire.force`.
+    pub struct StaticLoad;
+
+    impl StaticLoads for StaticLoad {
+        fn loads(v: &Values) -> Vec<(u32, f64)> {
+            vec![(
+                vr::TIRE_TOTAL_FORCE,
+                static_load(&Parameters::from_values(v)),
+            )]
+        }
+    }
+
+    /// The linear variant, exact step.
+    pub type Linear = PlusStatic<LinearSlave<QuarterCar1DofFmu>, StaticLoad>;
+
     pub struct QuarterCar1DofNonlinear;
 
     impl OdeBinding for QuarterCar1DofNonlinear {
@@ -183,7 +207,7 @@ pub mod one_dof {
                 v,
                 O::BodyAcceleration,
                 O::TireForce,
-                p.sprung_mass * p.gravity,
+                static_load(&p),
                 O::DeflectionRate,
                 O::Deflection,
             );
@@ -200,6 +224,7 @@ pub mod one_dof {
                 (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
                 (vr::FRICTION_STICKING, O::Sticking),
                 (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
+                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce(static_load(&p))),
             ];
             let calculated = linear.calculated_values();
             Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
@@ -220,6 +245,26 @@ pub mod two_dof {
             elements!(p).all_off() && !p.tire_unilateral
         }
     }
+
+    /// W = (m_s + m_u) g: the static tire load.
+    fn static_load(p: &Parameters) -> f64 {
+        (p.sprung_mass + p.unsprung_mass) * p.gravity
+    }
+
+    /// `tire.total_force` of the linear variant: W plus its `tire.force`.
+    pub struct StaticLoad;
+
+    impl StaticLoads for StaticLoad {
+        fn loads(v: &Values) -> Vec<(u32, f64)> {
+            vec![(
+                vr::TIRE_TOTAL_FORCE,
+                static_load(&Parameters::from_values(v)),
+            )]
+        }
+    }
+
+    /// The linear variant, exact step.
+    pub type Linear = PlusStatic<LinearSlave<QuarterCar2DofFmu>, StaticLoad>;
 
     pub struct QuarterCar2DofNonlinear;
 
@@ -249,7 +294,7 @@ pub mod two_dof {
                     tire: UnilateralTire {
                         stiffness: p.tire_stiffness,
                         damping: p.tire_damping,
-                        static_load: (p.sprung_mass + p.unsprung_mass) * p.gravity,
+                        static_load: static_load(&p),
                     },
                     unilateral: p.tire_unilateral,
                 }),
@@ -270,7 +315,7 @@ pub mod two_dof {
                 v,
                 O::BodyAcceleration,
                 O::TireForce,
-                (p.sprung_mass + p.unsprung_mass) * p.gravity,
+                static_load(&p),
                 O::DeflectionRate,
                 O::Deflection,
             );
@@ -291,7 +336,8 @@ pub mod two_dof {
                 (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
                 (vr::FRICTION_STICKING, O::Sticking),
                 (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
-                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce),
+                // The tire's own W: exactly 0 in the air (its force there is -W).
+                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce(static_load(&p))),
                 (vr::TIRE_AIRBORNE, O::Airborne),
                 (vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE)),
             ];

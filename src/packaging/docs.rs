@@ -1,6 +1,6 @@
 //! Variable reference in Markdown, generated from the model descriptions (docs/variables.md).
 
-use crate::fmi2::description::{Causality, ModelDescription};
+use crate::fmi2::description::{Causality, Kind, ModelDescription, Variable};
 
 fn causality(c: Causality) -> &'static str {
     match c {
@@ -13,10 +13,20 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
+/// The unit column: the unit of a Real, the type of the others (a Boolean output is a flag).
+fn unit_or_type(v: &Variable) -> &'static str {
+    match v.kind {
+        Kind::Real => v.unit,
+        Kind::Integer => "Integer",
+        Kind::Boolean => "Boolean",
+        Kind::String => "String",
+    }
+}
+
 /// The Markdown section of one model.
 pub fn model_markdown(description: &ModelDescription) -> String {
     let mut md = format!(
-        "## {}\n\n| name | causality | unit | start | description |\n|---|---|---|---|---|\n",
+        "## {}\n\n| name | causality | unit (or type) | start | description |\n|---|---|---|---|---|\n",
         description.model_identifier
     );
     for v in description.variables {
@@ -26,7 +36,7 @@ pub fn model_markdown(description: &ModelDescription) -> String {
             "| `{}` | {} | {} | {start} | {text} |\n",
             v.name,
             causality(v.causality),
-            v.unit
+            unit_or_type(v)
         ));
     }
     md.push('\n');

@@ -18,8 +18,7 @@ pub struct MeasuredProfile {
 impl MeasuredProfile {
     /// Reads `path`; the message names the file and the line of the first problem.
     pub fn read(path: &Path) -> Result<MeasuredProfile, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read the road profile file {}: {e}", path.display()))?;
+        let text = crate::csv_table::read_text(path, "the road profile file")?;
         MeasuredProfile::parse(&text).map_err(|e| format!("{}:{e}", path.display()))
     }
 
@@ -29,21 +28,11 @@ impl MeasuredProfile {
             distance: Vec::new(),
             height: [Vec::new(), Vec::new()],
         };
-        let mut columns = None;
-        let mut first = true;
-        for (number, line) in text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())) {
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if first && fields[0].parse::<f64>().is_err() {
-                first = false;
-                continue;
-            }
-            first = false;
+        let expected = "2 or 3 fields (distance, height[, right height])";
+        for row in crate::csv_table::rows(text, 2..=3, expected)? {
             profile
-                .push(&fields, &mut columns)
-                .map_err(|e| format!("{number}: {e}"))?;
+                .push(&row.values)
+                .map_err(|e| format!("{}: {e}", row.line))?;
         }
         if profile.distance.len() < 2 {
             return Err(format!(
@@ -55,27 +44,9 @@ impl MeasuredProfile {
         Ok(profile)
     }
 
-    fn push(&mut self, fields: &[&str], columns: &mut Option<usize>) -> Result<(), String> {
-        if !(2..=3).contains(&fields.len()) {
-            return Err(format!(
-                "expected 2 or 3 fields (distance, height[, right height]), found {}",
-                fields.len()
-            ));
-        }
-        if columns.is_some_and(|c| c != fields.len()) {
-            return Err("the number of fields changes from the lines before".to_string());
-        }
-        *columns = Some(fields.len());
-        let mut values = Vec::with_capacity(3);
-        for field in fields {
-            let v: f64 = field
-                .parse()
-                .map_err(|_| format!("'{field}' is not a number"))?;
-            if !v.is_finite() {
-                return Err(format!("'{field}' is not finite"));
-            }
-            values.push(v);
-        }
+    /// Appends the point (distance, height[, right height]) after checking that the distance
+    /// increases.
+    fn push(&mut self, values: &[f64]) -> Result<(), String> {
         if let Some(&last) = self.distance.last() {
             if values[0] <= last {
                 return Err(format!(

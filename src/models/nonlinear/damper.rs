@@ -9,6 +9,7 @@
 
 use std::path::Path;
 
+use crate::csv_table;
 use crate::models::checks::non_negative;
 
 /// One shock absorber.
@@ -125,8 +126,7 @@ pub struct DamperTable {
 impl DamperTable {
     /// Reads `path`; the message names the file and the line of the first problem.
     pub fn read(path: &Path) -> Result<DamperTable, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read the damper table {}: {e}", path.display()))?;
+        let text = csv_table::read_text(path, "the damper table")?;
         DamperTable::parse(&text).map_err(|e| format!("damper table {}:{e}", path.display()))
     }
 
@@ -136,18 +136,10 @@ impl DamperTable {
             velocity: Vec::new(),
             force: Vec::new(),
         };
-        let mut first = true;
-        for (number, line) in text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())) {
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if first && fields[0].parse::<f64>().is_err() {
-                first = false;
-                continue;
-            }
-            first = false;
-            table.push(&fields).map_err(|e| format!("{number}: {e}"))?;
+        for row in csv_table::rows(text, 2..=2, "2 fields (velocity, force)")? {
+            table
+                .push([row.values[0], row.values[1]])
+                .map_err(|e| format!("{}: {e}", row.line))?;
         }
         let lines = text.lines().count();
         if table.velocity.len() < 2 {
@@ -165,22 +157,8 @@ impl DamperTable {
         Ok(table)
     }
 
-    fn push(&mut self, fields: &[&str]) -> Result<(), String> {
-        if fields.len() != 2 {
-            return Err(format!(
-                "expected 2 fields (velocity, force), found {}",
-                fields.len()
-            ));
-        }
-        let mut values = [0.0f64; 2];
-        for (value, field) in values.iter_mut().zip(fields) {
-            *value = field
-                .parse()
-                .map_err(|_| format!("'{field}' is not a number"))?;
-            if !value.is_finite() {
-                return Err(format!("'{field}' is not finite"));
-            }
-        }
+    /// Appends the point (velocity, force) after checking that the table stays monotone.
+    fn push(&mut self, values: [f64; 2]) -> Result<(), String> {
         if let (Some(&v), Some(&f)) = (self.velocity.last(), self.force.last()) {
             if values[0] <= v {
                 return Err(format!(

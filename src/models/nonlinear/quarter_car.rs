@@ -95,8 +95,10 @@ pub enum Output {
     /// The dynamic tire force F_z (one DOF: the road load m z'').
     TireForce,
     TireDeflection,
-    /// W + F_z while in contact, 0 in the air; 0 with the bilateral tire.
-    TireTotalForce,
+    /// W + `TireForce`, W the static load given (the tire's, (m_s + m_u) g, or m_s g on the
+    /// road with one DOF): 0 in the air (the airborne tire's force is -W: pass the tire's own
+    /// W), negative where a bilateral tire pulls.
+    TireTotalForce(f64),
     /// 1 in the air.
     Airborne,
     Sticking,
@@ -193,6 +195,14 @@ impl NonlinearQuarterCar {
             w.tire
                 .force(!w.unilateral || flag(x[CONTACT]), k.tire_d, k.tire_v)
         })
+    }
+
+    /// The dynamic load on the road: the tire force F_z, or with one DOF the suspension's.
+    fn road_load(&self, k: &Kinematics, x: &[f64]) -> f64 {
+        match self.wheel {
+            None => self.suspension_force(k, x),
+            Some(_) => self.tire_force(k, x),
+        }
     }
 
     /// The suspension force that keeps the relative velocity 0 (stick): m_s F_z / (m_s + m_u),
@@ -353,15 +363,9 @@ impl OdeModel for NonlinearQuarterCar {
                 s.force(k.d, flag(x[BUMP]), flag(x[REBOUND]))
             }
             Output::FrictionForce => self.friction_force(&k, x),
-            Output::TireForce => match self.wheel {
-                None => self.suspension_force(&k, x),
-                Some(_) => self.tire_force(&k, x),
-            },
+            Output::TireForce => self.road_load(&k, x),
             Output::TireDeflection => k.tire_d,
-            Output::TireTotalForce => match self.wheel {
-                Some(w) if w.unilateral => w.tire.static_load + self.tire_force(&k, x),
-                _ => 0.0,
-            },
+            Output::TireTotalForce(load) => load + self.road_load(&k, x),
             Output::Airborne => 1.0 - bit(flag(x[CONTACT])),
             Output::Sticking => bit(flag(x[STICK])),
         }

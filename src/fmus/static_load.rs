@@ -1,0 +1,111 @@
+//! A slave whose outputs are another slave's plus constants fixed at configuration: the total
+//! tire load of the linear quarter cars, the static load W plus the linear system's dynamic
+//! force (an `Observation` has no constant term, and W does not change the exact step).
+
+use std::marker::PhantomData;
+
+use crate::fmi2::description::ModelDescription;
+use crate::fmi2::slave::{Inputs, Slave, Values};
+
+/// The constants a binding adds to some outputs of its slave.
+pub trait StaticLoads: 'static {
+    /// (output value reference, constant added to it) for the current values.
+    fn loads(values: &Values) -> Vec<(u32, f64)>;
+}
+
+/// `S` with the constants of `L` added to their outputs.
+pub struct PlusStatic<S: Slave, L: StaticLoads> {
+    inner: S,
+    loads: Vec<(u32, f64)>,
+    _loads: PhantomData<L>,
+}
+
+/// Above this magnitude a constant could overflow a finite output (a finite y plus a c below
+/// it rounds to a finite number: the spacing of doubles near f64::MAX is about 2e292).
+const SAFE_CONSTANT: f64 = 1e290;
+
+impl<S: Slave, L: StaticLoads> PlusStatic<S, L> {
+    #[inline]
+    fn constant(&self, vr: u32) -> f64 {
+        self.loads
+            .iter()
+            .find(|(v, _)| *v == vr)
+            .map_or(0.0, |(_, c)| *c)
+    }
+}
+
+impl<S: Slave, L: StaticLoads> Slave for PlusStatic<S, L> {
+    fn description() -> &'static ModelDescription {
+        S::description()
+    }
+
+    fn rate_inputs() -> &'static [(u32, u32)] {
+        S::rate_inputs()
+    }
+
+    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
+        let inner = S::configure(values, tolerance)?;
+        let loads = L::loads(values);
+        S::description().check_evaluated(loads.iter().map(|(vr, _)| *vr))?;
+        if let Some((vr, c)) = loads.iter().find(|(_, c)| !c.is_finite()) {
+            return Err(format!("the static load {c} of output {vr} is not finite"));
+        }
+        Ok(PlusStatic {
+            inner,
+            loads,
+            _loads: PhantomData,
+        })
+    }
+
+    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
+        self.inner.calculated_parameters()
+    }
+
+    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
+        Some(self.inner.evaluate(vr, inputs)? + self.constant(vr))
+    }
+
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        if !self.inner.evaluate_into(vrs, inputs, out) {
+            return false;
+        }
+        for &(vr, c) in &self.loads {
+            for (_, y) in vrs.iter().zip(out.iter_mut()).filter(|(v, _)| **v == vr) {
+                *y += c;
+            }
+        }
+        true
+    }
+
+    #[inline]
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        self.loads.iter().all(|(_, c)| c.abs() < SAFE_CONSTANT)
+            && self.inner.outputs_surely_finite(inputs)
+    }
+
+    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        self.inner.step(dt, inputs)
+    }
+
+    /// A constant has no time derivative.
+    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
+        self.inner.output_derivative(vr, order, inputs)
+    }
+
+    /// Nor a partial derivative.
+    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
+        self.inner.partial_derivative(unknown, known, inputs)
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        self.inner.save_state()
+    }
+
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        self.inner.save_state_into(out);
+    }
+
+    fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.inner.restore_state(state)
+    }
+}
