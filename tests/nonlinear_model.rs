@@ -4,10 +4,11 @@
 
 use ride_comfort::integrate::{integrate_hybrid, Dopri5, OdeModel, Road, Tolerances};
 use ride_comfort::models::nonlinear::quarter_car::{
-    AIRBORNE, CONTACT, DISSIPATED, STICK, V_S, V_U, Z_S, Z_U,
+    AIRBORNE, CONTACT, DISSIPATED, SEGMENT, STICK, V_S, V_U, Z_S, Z_U,
 };
 use ride_comfort::models::nonlinear::{
-    Coulomb, Damper, NonlinearQuarterCar, Output, Stop, Stops, Suspension, UnilateralTire, Wheel,
+    Coulomb, Damper, DamperTable, NonlinearQuarterCar, Output, Stop, Stops, Suspension,
+    UnilateralTire, Wheel,
 };
 use std::f64::consts::PI;
 
@@ -357,4 +358,69 @@ fn impossible_tolerance_is_an_error() {
     };
     let r = integrate_hybrid(&mut solver, &car, 0.0, 1.0, &mut x, &line);
     assert!(r.is_err(), "{r:?}");
+}
+
+/// The kinks of the damper characteristic are events (the measured table's points, the
+/// blow-off velocity of the Fig. 26.41 absorber): at every communication point the damper's
+/// segment in the state is the one of its velocity (the integrator never stepped across a
+/// kink), the run crosses several of them, and tightening the tolerance 100x or taking 1 ms
+/// instead of 10 ms communication steps over the same road (10 ms pieces) changes it by less
+/// than the looser tolerance (relative to the motion).
+#[test]
+fn damper_kinks_are_events_and_the_result_is_step_independent() {
+    let table = "v,F\n-1.5,-4200\n-1,-3300\n-0.5,-2200\n-0.2,-1300\n-0.1,-700\n0,0\n0.1,300\n\
+                 0.2,550\n0.5,900\n1,1300\n1.5,1650\n";
+    let figure_41 = Damper::Figure41 {
+        c: 1000.0,
+        a: 268.6,
+        b: 350.0,
+        v_b: 0.1,
+    };
+    let smooth = bump(0.1, 0.5, 15.0);
+    let piece = 1e-2;
+    let road = move |t: f64| {
+        let t0 = (t / piece + 1e-9).floor() * piece;
+        let (a, b) = (smooth(t0).0, smooth(t0 + piece).0);
+        let s = (b - a) / piece;
+        (a + s * (t - t0), s)
+    };
+    for damper in [Damper::Table(DamperTable::parse(table).unwrap()), figure_41] {
+        let kinks: Vec<f64> = (0..damper.kinks()).map(|j| damper.kink(j)).collect();
+        for car in [
+            one_dof(damper.clone(), 0.0),
+            two_dof(damper.clone(), 0.0, Stops::default(), false),
+        ] {
+            let run = |rtol: f64, dt: f64| {
+                let steps = (0.6 / dt).round() as usize;
+                simulate(&car, [0.01, 0.0], [0.0; 2], &road, dt, steps, rtol).0
+            };
+            let (loose, tight, fine) = (run(1e-7, 1e-2), run(1e-9, 1e-2), run(1e-7, 1e-3));
+            let mut segments = std::collections::BTreeSet::new();
+            for (t, x) in &fine {
+                // the road's slope over the step that ended at t
+                let (_, s) = road(*t - 1e-6);
+                let v = match car.wheel {
+                    None => s - x[V_S],
+                    Some(_) => x[V_U] - x[V_S],
+                };
+                let segment = x[SEGMENT] as usize;
+                if !kinks.iter().any(|k| (v - k).abs() < 1e-9) {
+                    assert_eq!(segment, damper.segment_of(v), "t {t}: v {v}");
+                }
+                segments.insert(segment);
+            }
+            // several table segments, both sides of the blow-off velocity
+            assert!(segments.len() >= (kinks.len() + 1).min(3), "{segments:?}");
+            let scale = 0.1;
+            for i in [Z_S, Z_U] {
+                let (a, b, c) = (
+                    loose.last().unwrap().1[i],
+                    tight.last().unwrap().1[i],
+                    fine.last().unwrap().1[i],
+                );
+                assert!((a - b).abs() < 1e-7 * scale, "{i}: {a} vs {b} (tight)");
+                assert!((a - c).abs() < 1e-7 * scale, "{i}: {a} vs {c} (1 ms steps)");
+            }
+        }
+    }
 }

@@ -64,6 +64,7 @@ fn a_second_and_third_platform_are_merged_into_the_archive() {
             "model.png",
             "modelDescription.xml",
             "resources/example_damper.csv",
+            "resources/example_profile.csv",
         ]
     );
     assert_eq!(after["binaries/win64/QuarterCar2DOF.dll"], win);

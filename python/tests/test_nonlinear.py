@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from conftest import RecordingSlave, Slave
+from conftest import ROOT, RecordingSlave, Slave
 
 H0, LENGTH, SPEED, T1 = 0.1, 0.3, 30.0, 0.05  # Example 26.2
 DT = 1e-3
@@ -37,7 +37,7 @@ def read(s, names):
     return [next(reals) if k == "Real" else float(next(flags)) for k in kinds]
 
 
-def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
+def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL, dt=DT):
     s = Slave(model)
     s.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
     kind = parameters.pop("damper.kind", None)
@@ -50,8 +50,8 @@ def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
     s.fmu.exitInitializationMode()
     out = [read(s, outputs)]
     for i in range(len(t) - 1):
-        s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
-        s.step(DT)
+        s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / dt})
+        s.step(dt)
         out.append(read(s, outputs))
     s.close()
     return np.array(out)
@@ -218,6 +218,71 @@ def test_bad_damper_table_is_refused_at_initialization(tmp_path, case):
     for text in expected:
         assert text in errors, errors
     s.fmu.freeInstance()
+
+
+TABLE = ROOT / "fmus" / "QuarterCar1DOF" / "resources" / "example_damper.csv"
+
+
+def scipy_table_1dof(t, h, table):
+    """Eq. 26.132 with the piecewise-linear table damper F(v), v = h' - z', on the same
+    piecewise-linear road: the segment of the table is the mode (its line continued), and
+    solve_ivp restarts at every breakpoint crossing (events at the breakpoints), one piece
+    of road at a time."""
+    vel, force = table[:, 0], table[:, 1]
+    slopes = np.diff(force) / np.diff(vel)
+    last = len(vel) - 2
+    y = np.zeros(2)
+    out = [y.copy()]
+    seg = int(np.clip(np.searchsorted(vel, 0.0, side="right") - 1, 0, last))
+    for i in range(len(t) - 1):
+        slope = (h[i + 1] - h[i]) / (t[i + 1] - t[i])
+        road = lambda tau: h[i] + slope * (tau - t[i])  # noqa: E731
+        a, b = t[i], t[i + 1]
+        v = slope - y[1]  # the road's slope jumps at the knot: the mode follows v
+        seg = int(np.clip(np.searchsorted(vel, v, side="right") - 1, 0, last))
+        while a < b:
+            def rhs(tau, y, j=seg):
+                v = slope - y[1]
+                return [y[1], (K * (road(tau) - y[0]) + force[j] + slopes[j] * (v - vel[j])) / M]
+
+            def below(tau, y, j=seg):
+                return (slope - y[1]) - vel[j] if j > 0 else 1.0
+
+            def above(tau, y, j=seg):
+                return vel[j + 1] - (slope - y[1]) if j < last else 1.0
+
+            for e in (below, above):
+                e.terminal, e.direction = True, -1
+            sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-15,
+                            events=(below, above))
+            y = sol.y[:, -1]
+            if sol.status == 1 and sol.t[-1] < b - 1e-14:
+                seg += -1 if len(sol.t_events[0]) else 1
+                a = sol.t[-1]
+            else:
+                a = b
+        out.append(y.copy())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("dt", [DT, 10 * DT])
+def test_table_damper_against_scipy_with_events_at_the_breakpoints(dt):
+    """The shipped digressive table (breakpoints at +-0.1, 0.2, 0.5, 1 m/s) on Example 26.2's
+    bump: the FMU, whose integrator locates every breakpoint crossing as an event, agrees
+    with the independent scipy integration (events at the breakpoints) to 1e-7 m at 1 ms and
+    at 10 ms communication steps over the same road (piecewise linear in 10 ms pieces): the
+    result does not depend on the communication step beyond the tolerance (1e-10)."""
+    coarse_t, coarse_h = bump_knots(0.6)
+    coarse_t, coarse_h = coarse_t[::10], coarse_h[::10]
+    t = np.arange(int(round(0.6 / dt)) + 1) * dt
+    h = np.interp(t, coarse_t, coarse_h)
+    out = run_fmu("QuarterCar1DOF", {"damper.kind": 3}, t, h,
+                  ["body.z", "body.v", "suspension.deflection_rate"], dt=dt)
+    table = np.loadtxt(TABLE, delimiter=",", comments="#", skiprows=4)
+    ref = scipy_table_1dof(t, h, table)
+    assert np.max(np.abs(out[:, 2])) > 0.5, "the run crosses several breakpoints"
+    assert np.max(np.abs(out[:, 0] - ref[:, 0])) < 1e-7
+    assert np.max(np.abs(out[:, 1] - ref[:, 1])) < 1e-6
 
 
 def test_shipped_damper_table_runs():

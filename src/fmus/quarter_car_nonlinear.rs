@@ -114,6 +114,28 @@ fn table_path(v: &Values, vr: u32) -> Result<PathBuf, String> {
     v.resource_file(name, "damper.table")
 }
 
+/// The outputs both quarter cars declare, from the generated `vr` module of either (`load`:
+/// the static load W of `tire.total_force`).
+macro_rules! common_outputs {
+    ($vr:ident, $load:expr) => {
+        [
+            ($vr::BODY_Z, O::State(Z_S)),
+            ($vr::BODY_V, O::State(V_S)),
+            ($vr::BODY_A, O::BodyAcceleration),
+            ($vr::SUSPENSION_DEFLECTION, O::Deflection),
+            ($vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate),
+            ($vr::SUSPENSION_SPRING_FORCE, O::SpringForce),
+            ($vr::SUSPENSION_DAMPER_FORCE, O::DamperForce),
+            ($vr::TIRE_FORCE, O::TireForce),
+            ($vr::SUSPENSION_STOP_FORCE, O::StopForce),
+            ($vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
+            ($vr::FRICTION_STICKING, O::Sticking),
+            ($vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
+            ($vr::TIRE_TOTAL_FORCE, O::TireTotalForce($load)),
+        ]
+    };
+}
+
 /// The nonlinear car with the comfort channels of `spec` (issue 10: the filters and
 /// accumulators integrated with the car, `crate::comfort::ode`), its initial state from the car's
 /// `x0`, the outputs of the figures and the linear variant's calculated parameters.
@@ -211,21 +233,7 @@ pub mod one_dof {
                 O::DeflectionRate,
                 O::Deflection,
             );
-            let outputs = [
-                (vr::BODY_Z, O::State(Z_S)),
-                (vr::BODY_V, O::State(V_S)),
-                (vr::BODY_A, O::BodyAcceleration),
-                (vr::SUSPENSION_DEFLECTION, O::Deflection),
-                (vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate),
-                (vr::SUSPENSION_SPRING_FORCE, O::SpringForce),
-                (vr::SUSPENSION_DAMPER_FORCE, O::DamperForce),
-                (vr::TIRE_FORCE, O::TireForce),
-                (vr::SUSPENSION_STOP_FORCE, O::StopForce),
-                (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
-                (vr::FRICTION_STICKING, O::Sticking),
-                (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
-                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce(static_load(&p))),
-            ];
+            let outputs = common_outputs!(vr, static_load(&p));
             let calculated = linear.calculated_values();
             Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
         }
@@ -319,28 +327,16 @@ pub mod two_dof {
                 O::DeflectionRate,
                 O::Deflection,
             );
-            let outputs = [
-                (vr::BODY_Z, O::State(Z_S)),
-                (vr::BODY_V, O::State(V_S)),
-                (vr::BODY_A, O::BodyAcceleration),
+            // The tire's own W in tire.total_force: exactly 0 in the air (its force is -W).
+            let mut outputs = common_outputs!(vr, static_load(&p)).to_vec();
+            outputs.extend([
                 (vr::WHEEL_Z, O::State(Z_U)),
                 (vr::WHEEL_V, O::State(V_U)),
                 (vr::WHEEL_A, O::WheelAcceleration),
-                (vr::SUSPENSION_DEFLECTION, O::Deflection),
-                (vr::SUSPENSION_DEFLECTION_RATE, O::DeflectionRate),
-                (vr::SUSPENSION_SPRING_FORCE, O::SpringForce),
-                (vr::SUSPENSION_DAMPER_FORCE, O::DamperForce),
                 (vr::TIRE_DEFLECTION, O::TireDeflection),
-                (vr::TIRE_FORCE, O::TireForce),
-                (vr::SUSPENSION_STOP_FORCE, O::StopForce),
-                (vr::SUSPENSION_FRICTION_FORCE, O::FrictionForce),
-                (vr::FRICTION_STICKING, O::Sticking),
-                (vr::SUSPENSION_DISSIPATED_ENERGY, O::State(DISSIPATED)),
-                // The tire's own W: exactly 0 in the air (its force there is -W).
-                (vr::TIRE_TOTAL_FORCE, O::TireTotalForce(static_load(&p))),
                 (vr::TIRE_AIRBORNE, O::Airborne),
                 (vr::TIRE_TIME_WITHOUT_CONTACT, O::State(AIRBORNE)),
-            ];
+            ]);
             let calculated = linear.calculated_values();
             Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
         }

@@ -81,34 +81,66 @@ impl Damper {
         !matches!(self, Damper::Linear { .. })
     }
 
-    /// F(v) on branch `side` (+1 jounce, -1 rebound).
-    pub fn force(&self, v: f64, side: f64) -> f64 {
+    /// Number of kinks of F besides the branch change at v = 0 (`kinked`): the interior points
+    /// of a table, the blow-off velocity -v_b of the Fig. 26.41 absorber. They split the
+    /// velocities into `kinks() + 1` segments, on each of which F is one smooth law.
+    pub fn kinks(&self) -> usize {
+        match self {
+            Damper::Figure41 { v_b, .. } if *v_b > 0.0 => 1,
+            Damper::Table(table) => table.velocity.len() - 2,
+            _ => 0,
+        }
+    }
+
+    /// Velocity of kink `j` (increasing in `j`, `j < kinks()`).
+    pub fn kink(&self, j: usize) -> f64 {
+        match self {
+            Damper::Figure41 { v_b, .. } => -v_b,
+            Damper::Table(table) => table.velocity[j + 1],
+            _ => unreachable!("no kink {j}"),
+        }
+    }
+
+    /// The segment of velocity v: the number of kinks at or below it.
+    pub fn segment_of(&self, v: f64) -> usize {
+        match self {
+            Damper::Table(table) => {
+                let n = table.velocity.len();
+                table.velocity[1..n - 1].partition_point(|&k| k <= v)
+            }
+            _ => (0..self.kinks()).filter(|&j| self.kink(j) <= v).count(),
+        }
+    }
+
+    /// F(v) on branch `side` (+1 jounce, -1 rebound) and in `segment`, its law continued
+    /// beyond the segment's ends (the mode of the event-locating integrator: smooth within
+    /// the mode, the kinks are events).
+    pub fn force_in(&self, v: f64, side: f64, segment: usize) -> f64 {
         match self {
             Damper::Linear { c } => c * v,
             Damper::Bilinear { c, mu } => c * v * (1.0 - mu * side),
             Damper::Figure41 { c, a, b, v_b } => {
                 if side > 0.0 {
                     (c - 2.0 * b) * v
+                } else if *v_b > 0.0 && segment == 1 {
+                    // the chord |v| / sqrt(v_b) above -v_b (bleed orifice)
+                    c * v + 2.0 * a * v / v_b.sqrt()
                 } else {
-                    c * v + 2.0 * a * signed_root(v, *v_b)
+                    c * v + 2.0 * a * v.signum() * v.abs().sqrt()
                 }
             }
-            Damper::Table(table) => table.force(v),
+            Damper::Table(table) => table.line(segment, v),
         }
+    }
+
+    /// F(v) on branch `side` (+1 jounce, -1 rebound).
+    pub fn force(&self, v: f64, side: f64) -> f64 {
+        self.force_in(v, side, self.segment_of(v))
     }
 
     /// F(v) on the branch of v's own sign.
     pub fn force_at(&self, v: f64) -> f64 {
         self.force(v, if v >= 0.0 { 1.0 } else { -1.0 })
-    }
-}
-
-/// sgn(v) sqrt|v|, with the chord |v| / sqrt(v_b) below the blow-off velocity v_b.
-fn signed_root(v: f64, v_b: f64) -> f64 {
-    if v.abs() < v_b {
-        v / v_b.sqrt()
-    } else {
-        v.signum() * v.abs().sqrt()
     }
 }
 
@@ -184,8 +216,15 @@ impl DamperTable {
 
     /// Linear interpolation, continued linearly beyond the ends.
     pub fn force(&self, v: f64) -> f64 {
-        let (x, y) = (&self.velocity, &self.force);
+        let x = &self.velocity;
         let i = (x.partition_point(|&p| p <= v).max(1) - 1).min(x.len() - 2);
+        self.line(i, v)
+    }
+
+    /// The line through points `i` and `i + 1` at v (`i` clamped to the table).
+    fn line(&self, i: usize, v: f64) -> f64 {
+        let (x, y) = (&self.velocity, &self.force);
+        let i = i.min(x.len() - 2);
         y[i] + (y[i + 1] - y[i]) / (x[i + 1] - x[i]) * (v - x[i])
     }
 }

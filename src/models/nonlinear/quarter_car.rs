@@ -10,7 +10,9 @@
 //!
 //! State [z_s, z_s', z_u, z_u', E, t_air, side, stick, bump, rebound, contact]: E the energy
 //! dissipated by damper, friction and tire damping, t_air the time without tire contact, then
-//! the mode (derivatives 0). With one DOF z_u, z_u' stay 0 (the road is the wheel).
+//! the mode (derivatives 0), last the damper's segment between the kinks of its characteristic
+//! (table points, blow-off velocity): each kink is an event, so the integrator never steps
+//! across a discontinuity of dF/dv. With one DOF z_u, z_u' stay 0 (the road is the wheel).
 //!
 //! Stick (friction holds): the relative velocity is 0 and the reduced system moves as one body,
 //! (m_s + m_u) a = F_z (the kinematic coupling beta does not act on a rigid heave), or for one
@@ -38,13 +40,19 @@ pub const STICK: usize = 7;
 pub const BUMP: usize = 8;
 pub const REBOUND: usize = 9;
 pub const CONTACT: usize = 10;
-pub const DIMENSION: usize = 11;
+/// The damper's segment between its kinks (`Damper::segment_of`).
+pub const SEGMENT: usize = 11;
+pub const DIMENSION: usize = 12;
 
 /// Switching functions.
 const SLIDE: usize = 0;
 const BUMP_STOP: usize = 1;
 const REBOUND_STOP: usize = 2;
 const TIRE: usize = 3;
+/// The damper velocity reaches the kink below / above its segment.
+const KINK_BELOW: usize = 4;
+const KINK_ABOVE: usize = 5;
+const SWITCHES: usize = 6;
 
 /// The suspension between body and wheel (or road), reduced to the wheel.
 #[derive(Clone, Debug, PartialEq)]
@@ -175,10 +183,29 @@ impl NonlinearQuarterCar {
         }
     }
 
-    /// tau F_d(tau v) on branch `side`.
-    fn damper_force(&self, v: f64, side: f64) -> f64 {
+    /// tau F_d(tau v) in the mode of x (branch and segment).
+    fn damper_force(&self, v: f64, x: &[f64]) -> f64 {
         let tau = self.suspension.damper_ratio;
-        tau * self.suspension.damper.force(tau * v, side)
+        tau * self
+            .suspension
+            .damper
+            .force_in(tau * v, x[SIDE], x[SEGMENT] as usize)
+    }
+
+    /// (g below, g above) of the damper's segment in x: its velocity above the kink below and
+    /// below the kink above (1 where the segment is open).
+    fn segment_margins(&self, k: &Kinematics, x: &[f64]) -> (f64, f64) {
+        let damper = &self.suspension.damper;
+        // (clamped: a restored state may hold anything)
+        let j = (x[SEGMENT] as usize).min(damper.kinks());
+        let u = self.suspension.damper_ratio * k.v;
+        let below = if j > 0 { u - damper.kink(j - 1) } else { 1.0 };
+        let above = if j < damper.kinks() {
+            damper.kink(j) - u
+        } else {
+            1.0
+        };
+        (below, above)
     }
 
     /// Spring, stops and damper (no friction) in the mode of x.
@@ -186,7 +213,7 @@ impl NonlinearQuarterCar {
         let s = &self.suspension;
         s.wheel_rate * k.d
             + s.stops.force(k.d, flag(x[BUMP]), flag(x[REBOUND]))
-            + self.damper_force(k.v, x[SIDE])
+            + self.damper_force(k.v, x)
     }
 
     /// Dynamic tire force (0 with one DOF).
@@ -261,7 +288,7 @@ impl NonlinearQuarterCar {
         let suspension = if flag(x[STICK]) {
             0.0
         } else {
-            (self.damper_force(k.v, x[SIDE]) + self.suspension.friction.slip_force(x[SIDE])) * k.v
+            (self.damper_force(k.v, x) + self.suspension.friction.slip_force(x[SIDE])) * k.v
         };
         let tire = self.wheel.map_or(0.0, |w| {
             let contact = !w.unilateral || flag(x[CONTACT]);
@@ -272,6 +299,21 @@ impl NonlinearQuarterCar {
 
     fn slides(&self) -> bool {
         self.suspension.damper.kinked() || self.suspension.friction.active()
+    }
+
+    /// Keeps the damper segment of x while the damper velocity is in it (at a kink both are
+    /// right), else takes the velocity's own.
+    fn consistent_segment(&self, x: &mut [f64], road: &Road) {
+        let damper = &self.suspension.damper;
+        let j = x[SEGMENT];
+        let k = self.kinematics(x, road);
+        if j.is_finite() && j >= 0.0 && j.fract() == 0.0 && j as usize <= damper.kinks() {
+            let (below, above) = self.segment_margins(&k, x);
+            if below >= 0.0 && above >= 0.0 {
+                return;
+            }
+        }
+        x[SEGMENT] = damper.segment_of(self.suspension.damper_ratio * k.v) as f64;
     }
 
     /// Enters the mode at v = 0: stick if friction can hold, else slip on `side`.
@@ -330,7 +372,7 @@ impl OdeModel for NonlinearQuarterCar {
 
     fn nominal(&self) -> Vec<f64> {
         // 10 cm, 1 m/s, 1 J, 1 s, and the mode (never in error).
-        vec![0.1, 1.0, 0.1, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+        vec![0.1, 1.0, 0.1, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
     }
 
     fn derivatives(&self, _t: f64, x: &[f64], road: &Road, dx: &mut [f64]) {
@@ -357,7 +399,7 @@ impl OdeModel for NonlinearQuarterCar {
             Output::DeflectionRate => k.v,
             Output::SpringForce => self.suspension.wheel_rate * k.d,
             Output::DamperForce if flag(x[STICK]) => 0.0,
-            Output::DamperForce => self.damper_force(k.v, x[SIDE]),
+            Output::DamperForce => self.damper_force(k.v, x),
             Output::StopForce => {
                 let s = &self.suspension.stops;
                 s.force(k.d, flag(x[BUMP]), flag(x[REBOUND]))
@@ -372,7 +414,7 @@ impl OdeModel for NonlinearQuarterCar {
     }
 
     fn switches(&self) -> usize {
-        4
+        SWITCHES
     }
 
     fn switching(&self, _t: f64, x: &[f64], road: &Road, g: &mut [f64]) {
@@ -396,6 +438,9 @@ impl OdeModel for NonlinearQuarterCar {
         if let Some(w) = self.wheel.filter(|w| w.unilateral) {
             g[TIRE] = engaged(flag(x[CONTACT]), w.tire.would_push(k.tire_d, k.tire_v));
         }
+        if s.damper.kinks() > 0 {
+            (g[KINK_BELOW], g[KINK_ABOVE]) = self.segment_margins(&k, x);
+        }
     }
 
     fn switch(&self, i: usize, _t: f64, x: &mut [f64], road: &Road) {
@@ -411,6 +456,8 @@ impl OdeModel for NonlinearQuarterCar {
             }
             BUMP_STOP => x[BUMP] = 1.0 - x[BUMP],
             REBOUND_STOP => x[REBOUND] = 1.0 - x[REBOUND],
+            KINK_BELOW => x[SEGMENT] -= 1.0,
+            KINK_ABOVE => x[SEGMENT] += 1.0,
             _ => x[CONTACT] = 1.0 - x[CONTACT],
         }
     }
@@ -425,7 +472,8 @@ impl OdeModel for NonlinearQuarterCar {
         for i in [STICK, BUMP, REBOUND, CONTACT] {
             x[i] = bit(flag(x[i]));
         }
-        let mut g = [0.0; 4];
+        self.consistent_segment(x, road);
+        let mut g = [0.0; SWITCHES];
         self.switching(0.0, x, road, &mut g);
         for i in [TIRE, BUMP_STOP, REBOUND_STOP] {
             if g[i] < 0.0 {
