@@ -245,11 +245,13 @@ def scipy_table_1dof(t, h, table):
                 v = slope - y[1]
                 return [y[1], (K * (road(tau) - y[0]) + force[j] + slopes[j] * (v - vel[j])) / M]
 
+            # 1e-13 m/s inside the segment: a car at rest on a breakpoint (g = 0 throughout)
+            # is no event for solve_ivp, which counts 0 -> 0 as one
             def below(tau, y, j=seg):
-                return (slope - y[1]) - vel[j] if j > 0 else 1.0
+                return (slope - y[1]) - vel[j] + 1e-13 if j > 0 else 1.0
 
             def above(tau, y, j=seg):
-                return vel[j + 1] - (slope - y[1]) if j < last else 1.0
+                return vel[j + 1] - (slope - y[1]) + 1e-13 if j < last else 1.0
 
             for e in (below, above):
                 e.terminal, e.direction = True, -1
@@ -267,12 +269,13 @@ def scipy_table_1dof(t, h, table):
 
 @pytest.mark.parametrize("dt", [DT, 10 * DT])
 def test_table_damper_against_scipy_with_events_at_the_breakpoints(dt):
-    """The shipped digressive table (breakpoints at +-0.1, 0.2, 0.5, 1 m/s) on Example 26.2's
-    bump: the FMU, whose integrator locates every breakpoint crossing as an event, agrees
-    with the independent scipy integration (events at the breakpoints) to 1e-7 m at 1 ms and
-    at 10 ms communication steps over the same road (piecewise linear in 10 ms pieces): the
-    result does not depend on the communication step beyond the tolerance (1e-10)."""
-    coarse_t, coarse_h = bump_knots(0.6)
+    """The shipped digressive table (breakpoints at +-0.1, 0.2, 0.5, 1 m/s) on a 10 cm, 3 m
+    bump at 15 m/s (road rates up to 1.6 m/s): the FMU, whose integrator locates every
+    breakpoint crossing as an event, agrees with the independent scipy integration (events at
+    the breakpoints) to 1e-7 m at 1 ms and at 10 ms communication steps over the same road
+    (piecewise linear in 10 ms pieces): the result does not depend on the communication step
+    beyond the tolerance (1e-10)."""
+    coarse_t, coarse_h = bump_knots(0.6, h0=0.1, length=3.0, speed=15.0)
     coarse_t, coarse_h = coarse_t[::10], coarse_h[::10]
     t = np.arange(int(round(0.6 / dt)) + 1) * dt
     h = np.interp(t, coarse_t, coarse_h)
