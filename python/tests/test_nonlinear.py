@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from conftest import RecordingSlave, Slave
+from conftest import ROOT, RecordingSlave, Slave
 
 H0, LENGTH, SPEED, T1 = 0.1, 0.3, 30.0, 0.05  # Example 26.2
 DT = 1e-3
@@ -28,7 +28,16 @@ def bump_knots(t_end, h0=H0, length=LENGTH, speed=SPEED):
     return t, h
 
 
-def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
+def read(s, names):
+    """The outputs `names`: Reals with fmi2GetReal, the Boolean flags (friction.sticking,
+    tire.airborne) with fmi2GetBoolean as 0.0 / 1.0, in the order given."""
+    kinds = [s.var[n].type for n in names]
+    reals = iter(s.fmu.getReal([s.vr[n] for n, k in zip(names, kinds) if k == "Real"]))
+    flags = iter(s.fmu.getBoolean([s.vr[n] for n, k in zip(names, kinds) if k == "Boolean"]))
+    return [next(reals) if k == "Real" else float(next(flags)) for k in kinds]
+
+
+def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL, dt=DT):
     s = Slave(model)
     s.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
     kind = parameters.pop("damper.kind", None)
@@ -39,11 +48,11 @@ def run_fmu(model, parameters, t, h, outputs, booleans=None, tolerance=TOL):
         s.fmu.setBoolean([s.vr[name]], [value])
     s.fmu.enterInitializationMode()
     s.fmu.exitInitializationMode()
-    out = [s.get(*outputs)]
+    out = [read(s, outputs)]
     for i in range(len(t) - 1):
-        s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
-        s.step(DT)
-        out.append(s.get(*outputs))
+        s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / dt})
+        s.step(dt)
+        out.append(read(s, outputs))
     s.close()
     return np.array(out)
 
@@ -133,11 +142,38 @@ def test_defaults_off_is_the_linear_model_bit_for_bit():
                                           "damper.asymmetry": 0.3},
                        t, h, names, booleans={"tire.unilateral": False})
     assert np.array_equal(plain, explicit)
-    # The nonlinear outputs report the linear variant's zeros.
+    # The nonlinear outputs report the linear variant's zeros (false for the flags), the total
+    # tire force the static load.
     s = Slave("QuarterCar2DOF").initialize()
-    assert s.get("suspension.stop_force", "suspension.friction_force", "tire.airborne",
-                 "tire.total_force") == [0.0] * 4
+    assert s.get("suspension.stop_force", "suspension.friction_force") == [0.0] * 2
+    assert s.fmu.getBoolean([s.vr["tire.airborne"], s.vr["friction.sticking"]]) == [False] * 2
+    assert s.get("tire.total_force") == [(250.0 + 25.0) * 9.81]
     s.close()
+
+
+@pytest.mark.parametrize("model,load", [("QuarterCar1DOF", 250.0), ("QuarterCar2DOF", 275.0)])
+@pytest.mark.parametrize("variant", ["linear", "bilinear", "unilateral"])
+def test_tire_total_force_is_the_static_load_plus_tire_force_in_every_variant(model, load, variant):
+    """tire.total_force = W + tire.force in the linear (exact) and nonlinear variants, W the
+    static load m g on the road of QuarterCar1DOF, (m_s + m_u) g of QuarterCar2DOF, with
+    gravity away from its default (3.71 m/s2): over Example 26.2's bump with a weak damper
+    (300 Ns/m) the bilateral QuarterCar2DOF tire pulls (total < 0: the lift-off margin's
+    sign), the unilateral one never does. Tolerance: round-off of W + F_z (1e-9 W)."""
+    if variant == "unilateral" and model == "QuarterCar1DOF":
+        pytest.skip("QuarterCar1DOF has no tire")
+    g = 3.71
+    t, h = bump_knots(0.6)
+    parameters = {"damping_coefficient": 300.0, "gravity": g}
+    if variant == "bilinear":
+        parameters["damper.kind"] = 1
+    booleans = {"tire.unilateral": True} if variant == "unilateral" else None
+    out = run_fmu(model, parameters, t, h, ["tire.total_force", "tire.force"], booleans=booleans)
+    total, force = out[:, 0], out[:, 1]
+    w = load * g
+    assert np.allclose(total, w + force, rtol=0, atol=1e-9 * w)
+    assert total[0] == w
+    if model == "QuarterCar2DOF":
+        assert (total.min() >= 0.0) == (variant == "unilateral"), total.min()
 
 
 def test_lift_off_and_landing():
@@ -182,6 +218,74 @@ def test_bad_damper_table_is_refused_at_initialization(tmp_path, case):
     for text in expected:
         assert text in errors, errors
     s.fmu.freeInstance()
+
+
+TABLE = ROOT / "fmus" / "QuarterCar1DOF" / "resources" / "example_damper.csv"
+
+
+def scipy_table_1dof(t, h, table):
+    """Eq. 26.132 with the piecewise-linear table damper F(v), v = h' - z', on the same
+    piecewise-linear road: the segment of the table is the mode (its line continued), and
+    solve_ivp restarts at every breakpoint crossing (events at the breakpoints), one piece
+    of road at a time."""
+    vel, force = table[:, 0], table[:, 1]
+    slopes = np.diff(force) / np.diff(vel)
+    last = len(vel) - 2
+    y = np.zeros(2)
+    out = [y.copy()]
+    seg = int(np.clip(np.searchsorted(vel, 0.0, side="right") - 1, 0, last))
+    for i in range(len(t) - 1):
+        slope = (h[i + 1] - h[i]) / (t[i + 1] - t[i])
+        road = lambda tau: h[i] + slope * (tau - t[i])  # noqa: E731
+        a, b = t[i], t[i + 1]
+        v = slope - y[1]  # the road's slope jumps at the knot: the mode follows v
+        seg = int(np.clip(np.searchsorted(vel, v, side="right") - 1, 0, last))
+        while a < b:
+            def rhs(tau, y, j=seg):
+                v = slope - y[1]
+                return [y[1], (K * (road(tau) - y[0]) + force[j] + slopes[j] * (v - vel[j])) / M]
+
+            # 1e-13 m/s inside the segment: a car at rest on a breakpoint (g = 0 throughout)
+            # is no event for solve_ivp, which counts 0 -> 0 as one
+            def below(tau, y, j=seg):
+                return (slope - y[1]) - vel[j] + 1e-13 if j > 0 else 1.0
+
+            def above(tau, y, j=seg):
+                return vel[j + 1] - (slope - y[1]) + 1e-13 if j < last else 1.0
+
+            for e in (below, above):
+                e.terminal, e.direction = True, -1
+            sol = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-12, atol=1e-15,
+                            events=(below, above))
+            y = sol.y[:, -1]
+            if sol.status == 1 and sol.t[-1] < b - 1e-14:
+                seg += -1 if len(sol.t_events[0]) else 1
+                a = sol.t[-1]
+            else:
+                a = b
+        out.append(y.copy())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("dt", [DT, 10 * DT])
+def test_table_damper_against_scipy_with_events_at_the_breakpoints(dt):
+    """The shipped digressive table (breakpoints at +-0.1, 0.2, 0.5, 1 m/s) on a 10 cm, 3 m
+    bump at 15 m/s (road rates up to 1.6 m/s): the FMU, whose integrator locates every
+    breakpoint crossing as an event, agrees with the independent scipy integration (events at
+    the breakpoints) to 1e-7 m at 1 ms and at 10 ms communication steps over the same road
+    (piecewise linear in 10 ms pieces): the result does not depend on the communication step
+    beyond the tolerance (1e-10)."""
+    coarse_t, coarse_h = bump_knots(0.6, h0=0.1, length=3.0, speed=15.0)
+    coarse_t, coarse_h = coarse_t[::10], coarse_h[::10]
+    t = np.arange(int(round(0.6 / dt)) + 1) * dt
+    h = np.interp(t, coarse_t, coarse_h)
+    out = run_fmu("QuarterCar1DOF", {"damper.kind": 3}, t, h,
+                  ["body.z", "body.v", "suspension.deflection_rate"], dt=dt)
+    table = np.loadtxt(TABLE, delimiter=",", comments="#", skiprows=4)
+    ref = scipy_table_1dof(t, h, table)
+    assert np.max(np.abs(out[:, 2])) > 0.5, "the run crosses several breakpoints"
+    assert np.max(np.abs(out[:, 0] - ref[:, 0])) < 1e-7
+    assert np.max(np.abs(out[:, 1] - ref[:, 1])) < 1e-6
 
 
 def test_shipped_damper_table_runs():
@@ -391,7 +495,7 @@ def test_fmu_state_keeps_the_mode():
             s.set(**{"road.h": h[i], "road.h_dot": (h[i + 1] - h[i]) / DT})
             s.time = t[i]
             s.step(DT)
-            out.append(s.get(*names))
+            out.append(read(s, names))
         return out
 
     drive(0, 60)  # on the bump, before the flight

@@ -9,6 +9,7 @@
 
 use std::path::Path;
 
+use crate::csv_table;
 use crate::models::checks::non_negative;
 
 /// One shock absorber.
@@ -80,34 +81,66 @@ impl Damper {
         !matches!(self, Damper::Linear { .. })
     }
 
-    /// F(v) on branch `side` (+1 jounce, -1 rebound).
-    pub fn force(&self, v: f64, side: f64) -> f64 {
+    /// Number of kinks of F besides the branch change at v = 0 (`kinked`): the interior points
+    /// of a table, the blow-off velocity -v_b of the Fig. 26.41 absorber. They split the
+    /// velocities into `kinks() + 1` segments, on each of which F is one smooth law.
+    pub fn kinks(&self) -> usize {
+        match self {
+            Damper::Figure41 { v_b, .. } if *v_b > 0.0 => 1,
+            Damper::Table(table) => table.velocity.len() - 2,
+            _ => 0,
+        }
+    }
+
+    /// Velocity of kink `j` (increasing in `j`, `j < kinks()`).
+    pub fn kink(&self, j: usize) -> f64 {
+        match self {
+            Damper::Figure41 { v_b, .. } => -v_b,
+            Damper::Table(table) => table.velocity[j + 1],
+            _ => unreachable!("no kink {j}"),
+        }
+    }
+
+    /// The segment of velocity v: the number of kinks at or below it.
+    pub fn segment_of(&self, v: f64) -> usize {
+        match self {
+            Damper::Table(table) => {
+                let n = table.velocity.len();
+                table.velocity[1..n - 1].partition_point(|&k| k <= v)
+            }
+            _ => (0..self.kinks()).filter(|&j| self.kink(j) <= v).count(),
+        }
+    }
+
+    /// F(v) on branch `side` (+1 jounce, -1 rebound) and in `segment`, its law continued
+    /// beyond the segment's ends (the mode of the event-locating integrator: smooth within
+    /// the mode, the kinks are events).
+    pub fn force_in(&self, v: f64, side: f64, segment: usize) -> f64 {
         match self {
             Damper::Linear { c } => c * v,
             Damper::Bilinear { c, mu } => c * v * (1.0 - mu * side),
             Damper::Figure41 { c, a, b, v_b } => {
                 if side > 0.0 {
                     (c - 2.0 * b) * v
+                } else if *v_b > 0.0 && segment == 1 {
+                    // the chord |v| / sqrt(v_b) above -v_b (bleed orifice)
+                    c * v + 2.0 * a * v / v_b.sqrt()
                 } else {
-                    c * v + 2.0 * a * signed_root(v, *v_b)
+                    c * v + 2.0 * a * v.signum() * v.abs().sqrt()
                 }
             }
-            Damper::Table(table) => table.force(v),
+            Damper::Table(table) => table.line(segment, v),
         }
+    }
+
+    /// F(v) on branch `side` (+1 jounce, -1 rebound).
+    pub fn force(&self, v: f64, side: f64) -> f64 {
+        self.force_in(v, side, self.segment_of(v))
     }
 
     /// F(v) on the branch of v's own sign.
     pub fn force_at(&self, v: f64) -> f64 {
         self.force(v, if v >= 0.0 { 1.0 } else { -1.0 })
-    }
-}
-
-/// sgn(v) sqrt|v|, with the chord |v| / sqrt(v_b) below the blow-off velocity v_b.
-fn signed_root(v: f64, v_b: f64) -> f64 {
-    if v.abs() < v_b {
-        v / v_b.sqrt()
-    } else {
-        v.signum() * v.abs().sqrt()
     }
 }
 
@@ -125,8 +158,7 @@ pub struct DamperTable {
 impl DamperTable {
     /// Reads `path`; the message names the file and the line of the first problem.
     pub fn read(path: &Path) -> Result<DamperTable, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read the damper table {}: {e}", path.display()))?;
+        let text = csv_table::read_text(path, "the damper table")?;
         DamperTable::parse(&text).map_err(|e| format!("damper table {}:{e}", path.display()))
     }
 
@@ -136,18 +168,10 @@ impl DamperTable {
             velocity: Vec::new(),
             force: Vec::new(),
         };
-        let mut first = true;
-        for (number, line) in text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())) {
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if first && fields[0].parse::<f64>().is_err() {
-                first = false;
-                continue;
-            }
-            first = false;
-            table.push(&fields).map_err(|e| format!("{number}: {e}"))?;
+        for row in csv_table::rows(text, 2..=2, "2 fields (velocity, force)")? {
+            table
+                .push([row.values[0], row.values[1]])
+                .map_err(|e| format!("{}: {e}", row.line))?;
         }
         let lines = text.lines().count();
         if table.velocity.len() < 2 {
@@ -165,22 +189,8 @@ impl DamperTable {
         Ok(table)
     }
 
-    fn push(&mut self, fields: &[&str]) -> Result<(), String> {
-        if fields.len() != 2 {
-            return Err(format!(
-                "expected 2 fields (velocity, force), found {}",
-                fields.len()
-            ));
-        }
-        let mut values = [0.0f64; 2];
-        for (value, field) in values.iter_mut().zip(fields) {
-            *value = field
-                .parse()
-                .map_err(|_| format!("'{field}' is not a number"))?;
-            if !value.is_finite() {
-                return Err(format!("'{field}' is not finite"));
-            }
-        }
+    /// Appends the point (velocity, force) after checking that the table stays monotone.
+    fn push(&mut self, values: [f64; 2]) -> Result<(), String> {
         if let (Some(&v), Some(&f)) = (self.velocity.last(), self.force.last()) {
             if values[0] <= v {
                 return Err(format!(
@@ -206,8 +216,15 @@ impl DamperTable {
 
     /// Linear interpolation, continued linearly beyond the ends.
     pub fn force(&self, v: f64) -> f64 {
-        let (x, y) = (&self.velocity, &self.force);
+        let x = &self.velocity;
         let i = (x.partition_point(|&p| p <= v).max(1) - 1).min(x.len() - 2);
+        self.line(i, v)
+    }
+
+    /// The line through points `i` and `i + 1` at v (`i` clamped to the table).
+    fn line(&self, i: usize, v: f64) -> f64 {
+        let (x, y) = (&self.velocity, &self.force);
+        let i = i.min(x.len() - 2);
         y[i] + (y[i + 1] - y[i]) / (x[i + 1] - x[i]) * (v - x[i])
     }
 }
