@@ -238,14 +238,14 @@
     <ScalarVariable name="suspension.front.friction_force" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Dry friction force of the front suspension at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking (both axles' holding forces solved together); 0 in the linear variant">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.front.sticking" valueReference="232" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the front suspension (stick), else 0 (always 0 without friction.front.force)">
-      <Real unit="1"/>
+    <ScalarVariable name="friction.front.sticking" valueReference="232" causality="output" variability="discrete" initial="calculated" description="true while dry friction locks the front suspension (stick), false while it slips (always false without friction.front.force); a discrete output: its value at each communication point">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="tire.front.total_force" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Total vertical load of the two front tires, the static load (m_s b/l + front.unsprung_mass) gravity (Eq. 26.78) plus tire.front.force: 0 in the air and never negative with tire.front.unilateral; negative when the linear tire pulls">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.front.airborne" valueReference="234" causality="output" variability="continuous" initial="calculated" description="1 while the front wheels are in the air (tire.front.unilateral), 0 while the tires touch the road (always 0 with the bilateral tire)">
-      <Real unit="1"/>
+    <ScalarVariable name="tire.front.airborne" valueReference="234" causality="output" variability="discrete" initial="calculated" description="true while the front wheels are in the air (tire.front.unilateral), false while the tires touch the road (always false with the bilateral tire); a discrete output: its value at each communication point">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="tire.front.time_without_contact" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Time the front wheels spent in the air since the start (tire.front.unilateral)">
       <Real unit="s"/>
@@ -256,14 +256,14 @@
     <ScalarVariable name="suspension.rear.friction_force" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Dry friction force of the rear suspension at the wheel, positive in compression: +-F_f while slipping, the force that holds the suspension while sticking (both axles' holding forces solved together); 0 in the linear variant">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.rear.sticking" valueReference="242" causality="output" variability="continuous" initial="calculated" description="1 while dry friction locks the rear suspension (stick), else 0 (always 0 without friction.rear.force)">
-      <Real unit="1"/>
+    <ScalarVariable name="friction.rear.sticking" valueReference="242" causality="output" variability="discrete" initial="calculated" description="true while dry friction locks the rear suspension (stick), false while it slips (always false without friction.rear.force); a discrete output: its value at each communication point">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="tire.rear.total_force" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Total vertical load of the two rear tires, the static load (m_s a/l + rear.unsprung_mass) gravity (Eq. 26.78) plus tire.rear.force: 0 in the air and never negative with tire.rear.unilateral; negative when the linear tire pulls">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.rear.airborne" valueReference="244" causality="output" variability="continuous" initial="calculated" description="1 while the rear wheels are in the air (tire.rear.unilateral), 0 while the tires touch the road (always 0 with the bilateral tire)">
-      <Real unit="1"/>
+    <ScalarVariable name="tire.rear.airborne" valueReference="244" causality="output" variability="discrete" initial="calculated" description="true while the rear wheels are in the air (tire.rear.unilateral), false while the tires touch the road (always false with the bilateral tire); a discrete output: its value at each communication point">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="tire.rear.time_without_contact" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Time the rear wheels spent in the air since the start (tire.rear.unilateral)">
       <Real unit="s"/>

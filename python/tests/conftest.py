@@ -63,7 +63,14 @@ class Slave:
             self.fmu.setReal([self.vr[name]], [float(value)])
 
     def get(self, *names):
-        return self.fmu.getReal([self.vr[n] for n in names])
+        """The outputs `names` in the order given: Reals with fmi2GetReal, Boolean flags (e.g.
+        friction.sticking, tire.airborne) with fmi2GetBoolean, as 0.0 / 1.0."""
+        kinds = [self.var[n].type for n in names]
+        if "Boolean" not in kinds:
+            return self.fmu.getReal([self.vr[n] for n in names])
+        reals = iter(self.fmu.getReal([self.vr[n] for n, k in zip(names, kinds) if k != "Boolean"]))
+        flags = iter(self.fmu.getBoolean([self.vr[n] for n, k in zip(names, kinds) if k == "Boolean"]))
+        return [float(next(flags)) if k == "Boolean" else next(reals) for k in kinds]
 
     def step(self, dt):
         status = self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=dt)

@@ -436,6 +436,8 @@ def test_declared_dependencies_are_exact(ident, params):
     s = Slave(ident).initialize(parameters=fmu_parameters(params))
     try:
         for out in s.md.outputs:
+            if out.variable.type != "Real":
+                continue  # directional derivatives are of Real variables only (FMI 2.0, 4.2.1)
             declared = {d.name for d in (out.dependencies or [])}
             for name in INPUTS:
                 d = s.fmu.getDirectionalDerivative([out.variable.valueReference],

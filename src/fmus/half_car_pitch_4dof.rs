@@ -6,8 +6,9 @@ use super::half_car_common::{
     half_car_calculated, half_car_parameters, linear_half_car_comfort, static_loads,
 };
 use super::linear_slave::{LinearBinding, LinearSetup, LinearSlave};
+use super::static_load::{PlusStatic, StaticLoads};
 use crate::fmi2::description::ModelDescription;
-use crate::fmi2::slave::{Inputs, Slave, Values};
+use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
 use crate::linear::Observation;
 use crate::models::checks::hz;
@@ -144,91 +145,24 @@ pub fn axle_loads(v: &Values, summary: &HalfCarSummary) -> [f64; 2] {
     static_loads(summary, unsprung, p.gravity)
 }
 
-/// The linear slave with the static axle loads added to `tire.front.total_force` and
-/// `tire.rear.total_force` (an observation has no constant term); every other output, the
-/// step and the state are the linear slave's, bit for bit.
-pub struct WithStaticLoads {
-    linear: LinearSlave<HalfCarPitch4DofFmu>,
-    /// (value reference, static load).
-    loads: [(u32, f64); 2],
-}
+/// The static axle loads added to `tire.front.total_force` and `tire.rear.total_force` of the
+/// linear variant (an observation has no constant term).
+pub struct AxleLoads;
 
-impl WithStaticLoads {
-    fn offset(&self, vr: u32) -> f64 {
-        self.loads
-            .iter()
-            .find(|(v, _)| *v == vr)
-            .map_or(0.0, |l| l.1)
+impl StaticLoads for AxleLoads {
+    /// Called after the linear slave configured from the same values, so the car is valid.
+    fn loads(v: &Values) -> Vec<(u32, f64)> {
+        let Ok((_, summary)) = linear_car(v) else {
+            return Vec::new();
+        };
+        let [front, rear] = axle_loads(v, &summary);
+        vec![
+            (vr::TIRE_FRONT_TOTAL_FORCE, front),
+            (vr::TIRE_REAR_TOTAL_FORCE, rear),
+        ]
     }
 }
 
-impl Slave for WithStaticLoads {
-    fn description() -> &'static ModelDescription {
-        &DESCRIPTION
-    }
-
-    fn rate_inputs() -> &'static [(u32, u32)] {
-        LinearSlave::<HalfCarPitch4DofFmu>::rate_inputs()
-    }
-
-    fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String> {
-        let linear = LinearSlave::configure(values, tolerance)?;
-        let (_, summary) = linear_car(values)?;
-        let [front, rear] = axle_loads(values, &summary);
-        Ok(WithStaticLoads {
-            linear,
-            loads: [
-                (vr::TIRE_FRONT_TOTAL_FORCE, front),
-                (vr::TIRE_REAR_TOTAL_FORCE, rear),
-            ],
-        })
-    }
-
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        self.linear.calculated_parameters()
-    }
-
-    fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
-        let value = self.linear.evaluate(vr, inputs)?;
-        Some(value + self.offset(vr))
-    }
-
-    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
-        if !self.linear.evaluate_into(vrs, inputs, out) {
-            return false;
-        }
-        for (vr, value) in vrs.iter().zip(out.iter_mut()) {
-            *value += self.offset(*vr);
-        }
-        true
-    }
-
-    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
-        self.linear.outputs_surely_finite(inputs)
-    }
-
-    fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        self.linear.step(dt, inputs)
-    }
-
-    fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
-        let d = self.linear.output_derivative(vr, order, inputs)?;
-        Some(if order == 0 { d + self.offset(vr) } else { d })
-    }
-
-    fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
-        self.linear.partial_derivative(unknown, known, inputs)
-    }
-
-    fn save_state(&self) -> Vec<f64> {
-        self.linear.save_state()
-    }
-
-    fn save_state_into(&self, out: &mut Vec<f64>) {
-        self.linear.save_state_into(out)
-    }
-
-    fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
-        self.linear.restore_state(state)
-    }
-}
+/// The linear variant: every output, the step and the state are the linear slave's, bit for
+/// bit, with the static axle loads in the total tire forces.
+pub type WithStaticLoads = PlusStatic<LinearSlave<HalfCarPitch4DofFmu>, AxleLoads>;
