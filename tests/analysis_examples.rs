@@ -4,31 +4,17 @@
 
 use std::f64::consts::PI;
 
-use ride_comfort::analysis::modes::{poles, undamped_modes};
-use ride_comfort::analysis::response::{harmonic, wheelbase};
-use ride_comfort::analysis::{rms, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE};
-use ride_comfort::road::{RoadSpectrum, SpatialBand};
+mod common;
 
-fn model(id: &str, settings: &[(&str, f64)]) -> Model {
-    let settings: Vec<Setting> = settings
-        .iter()
-        .map(|(name, value)| Setting {
-            name: name.to_string(),
-            value: *value,
-        })
-        .collect();
-    Model::new(id, &settings).unwrap()
-}
+use common::analysis::{model, road_case};
+use ride_comfort::analysis::modes::{poles, undamped_modes};
+use ride_comfort::analysis::response::harmonic;
+use ride_comfort::analysis::{rms, Hooks, Model, RoadCase, RELATIVE_TOLERANCE};
+use ride_comfort::road::{RoadSpectrum, SpatialBand};
 
 /// Eq. 26.1 with n = 2, coefficient `c` [m²/(cycles/m)], at `speed`, band 0.01-10 cycles/m.
 fn road(m: &Model, c: f64, speed: f64) -> RoadCase {
-    RoadCase {
-        spectrum: RoadSpectrum::single(c, 2.0),
-        speed,
-        band: SpatialBand::default(),
-        wheelbase: wheelbase(m, 2.66),
-        track: 1.48,
-    }
+    road_case(m, RoadSpectrum::single(c, 2.0), speed, 1.48)
 }
 
 fn rms_of(m: &Model, case: &RoadCase, output: &str) -> f64 {

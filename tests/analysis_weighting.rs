@@ -5,47 +5,14 @@
 
 use std::f64::consts::PI;
 
+mod common;
+
+use common::analysis::{class_c, model, simpson_ln};
 use ride_comfort::analysis::iso::assigned_weighting;
-use ride_comfort::analysis::response::{harmonic, wheelbase};
-use ride_comfort::analysis::{rms, Complex, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE};
+use ride_comfort::analysis::response::harmonic;
+use ride_comfort::analysis::{rms, Complex, Hooks, RoadCase, RELATIVE_TOLERANCE};
 use ride_comfort::comfort::Weighting;
-use ride_comfort::road::{ClassLevel, RoadClass, RoadSpectrum, SpatialBand};
-
-fn model(id: &str, settings: &[(&str, f64)]) -> Model {
-    let settings: Vec<Setting> = settings
-        .iter()
-        .map(|(name, value)| Setting {
-            name: name.to_string(),
-            value: *value,
-        })
-        .collect();
-    Model::new(id, &settings).unwrap()
-}
-
-fn class_c(m: &Model, speed: f64, track: f64) -> RoadCase {
-    RoadCase {
-        spectrum: RoadClass::C.spectrum(ClassLevel::Mean).unwrap(),
-        speed,
-        band: SpatialBand::default(),
-        wheelbase: wheelbase(m, 2.66),
-        track,
-    }
-}
-
-/// ∫ f(ω) dω over [ω₁, ω₂] by composite Simpson in u = ln ω with `panels` (even) panels.
-fn simpson_ln(f: impl Fn(f64) -> f64, (w1, w2): (f64, f64), panels: usize) -> f64 {
-    let (a, b) = (w1.ln(), w2.ln());
-    let h = (b - a) / panels as f64;
-    let g = |u: f64| {
-        let w = u.exp();
-        f(w) * w
-    };
-    let mut sum = g(a) + g(b);
-    for i in 1..panels {
-        sum += g(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    sum * h / 3.0
-}
+use ride_comfort::road::RoadSpectrum;
 
 /// QuarterCar1DOF (Example 26.1's car, non-default damping) on class C at 20 and 35 m/s: the
 /// library's a_rms and a_w of body.a equal √∫|H|²S dω and √∫|Wk|²|H|²S dω with the closed-form

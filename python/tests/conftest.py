@@ -1,6 +1,10 @@
 """Shared helpers for the fmpy-based tests: where the packaged FMUs are, and a small
 co-simulation master written on fmpy's FMU2Slave (so tests can call every FMI function)."""
+import contextlib
+import io
+import os
 import pathlib
+import re
 import shutil
 import tempfile
 
@@ -23,6 +27,22 @@ def all_fmus():
     paths = sorted(FMU_DIR.glob("*.fmu"))
     assert paths, f"no FMUs in {FMU_DIR}: run scripts/build.sh first"
     return [str(p) for p in paths]
+
+
+def run_readme_snippet(marker):
+    """Runs the README's first ```python block that contains `marker`, as written, from the
+    repository root (its FMU paths are relative to it); returns what it printed."""
+    readme = (ROOT / "README.md").read_text()
+    snippet = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if marker in b)
+    out = io.StringIO()
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out):
+            exec(compile(snippet, "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+    return out.getvalue()
 
 
 class Slave:

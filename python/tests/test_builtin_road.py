@@ -2,16 +2,13 @@
 runs with no input, equals RoadProfile -> QuarterCar2DOF at a fine step, the half car's rear
 axle sees the front profile one wheelbase later, a restored FMU state continues bit for bit, bad
 road parameters are refused with clear messages, and off it is the FMU as before."""
-import contextlib
-import io
-import os
 import re
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import ROOT, RecordingSlave, fmu_path
+from conftest import RecordingSlave, fmu_path, run_readme_snippet
 
 CLASS_C = {"road.source": 1, "road.random.class": 2}
 
@@ -29,19 +26,10 @@ def vehicle(model, integers=None, reals=None):
 
 
 def test_readme_snippet_runs_without_input():
-    readme = (ROOT / "README.md").read_text()
-    snippet = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "road.source" in b)
-    out = io.StringIO()
-    cwd = os.getcwd()
-    os.chdir(ROOT)
-    try:
-        with contextlib.redirect_stdout(out):
-            exec(compile(snippet, "README.md", "exec"), {})
-    finally:
-        os.chdir(cwd)
-    rms = float(re.search(r"r.m.s. body acceleration \[m/s2\]: ([0-9.e-]+)", out.getvalue()).group(1))
+    text = run_readme_snippet("road.source")
+    rms = float(re.search(r"r.m.s. body acceleration \[m/s2\]: ([0-9.e-]+)", text).group(1))
     # class C at 20 m/s under the Example 26.3 car: some tenths of a m/s^2 (0.1 ... 2)
-    assert 0.1 < rms < 2.0, out.getvalue()
+    assert 0.1 < rms < 2.0, text
 
 
 def test_off_by_default_the_inputs_drive():

@@ -4,6 +4,8 @@ continuation bit for bit and zero outputs when disabled for all of them; the tir
 the masses; the crest factor against the sampled peak; MSDV of a sine against its closed form
 through |W_f|; the integrated (ODE) statistics of the roll models independent of the
 communication step to the integration tolerance."""
+import contextlib
+
 import numpy as np
 import pytest
 
@@ -29,28 +31,42 @@ def road_inputs(slave):
 OFF_PLANE = {"passenger.offset": 0.4}
 
 
-def started(model, enabled=True, name="instance", parameters=None):
-    slave = Slave(model, instance_name=name)
+def is_roll(model):
+    return model.startswith("Roll")
+
+
+def initialize(slave, model, enabled=True, parameters=None):
+    """setupExperiment at 0, comfort.enabled, the roll models' passenger off the plane, the
+    given parameters, then through initialization mode."""
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.setBoolean([slave.vr["comfort.enabled"]], [enabled])
-    slave.set(**(OFF_PLANE if model.startswith("Roll") else {}))
+    slave.set(**(OFF_PLANE if is_roll(model) else {}))
     slave.set(**(parameters or {}))
     slave.fmu.enterInitializationMode()
     slave.fmu.exitInitializationMode()
-    return slave
+
+
+@contextlib.contextmanager
+def started(model, enabled=True, name="instance", parameters=None):
+    """An initialized instance of `model`, closed when the block ends."""
+    slave = Slave(model, instance_name=name)
+    try:
+        initialize(slave, model, enabled, parameters)
+        yield slave
+    finally:
+        slave.close()
 
 
 def scale(model):
     """Road amplitude: heights in m, transverse slopes in rad (the kinked road is ~1-5 cm)."""
-    return 1.0 if not model.startswith("Roll") else 2.0
+    return 2.0 if is_roll(model) else 1.0
 
 
-def drive(slave, model, dt, k0, k1, names, record=None):
+def drive(slave, dt, k0, k1, names, record=None):
     """Steps k0..k1-1 along the piecewise-linear kinked road on every road input (the rear a
     little later than the front), returning `names` at the end; `record` names are sampled at
     every communication point into a list."""
-    inputs = road_inputs(slave)
-    samples = []
+    model, inputs, samples = slave.md.coSimulation.modelIdentifier, road_inputs(slave), []
 
     def road(j, t):
         return scale(model) * kinked(max(t - 0.05 * j, 0.0))
@@ -70,14 +86,20 @@ def drive(slave, model, dt, k0, k1, names, record=None):
     return np.array(slave.get(*names)), np.array(samples)
 
 
+def statistics(model, dt, steps, enabled=True, parameters=None):
+    """(comfort output names, their values) after `steps` steps of `dt` on the kinked road from
+    a fresh instance."""
+    with started(model, enabled, parameters=parameters) as slave:
+        names = comfort_outputs(slave)
+        values, _ = drive(slave, dt, 0, steps, names)
+    return names, values
+
+
 @pytest.mark.parametrize("model", model_identifiers())
 def test_every_vehicle_has_comfort_outputs(model):
-    slave = Slave(model)
-    try:
+    with contextlib.closing(Slave(model)) as slave:
         names = comfort_outputs(slave)
         assert "gravity" in slave.vr and "comfort.enabled" in slave.vr
-    finally:
-        slave.close()
     assert any(n.endswith("a_w_rms") for n in names)
     assert any(n.endswith("crest_factor") for n in names)
     assert any(n.endswith("msdv") for n in names)
@@ -89,34 +111,23 @@ def test_continued_run_equals_uninterrupted(model):
     the continued run equals the uninterrupted one bit for bit, every comfort output included;
     the statistics of the motion are not 0."""
     dt, half = 1e-3, 300
-    slave = started(model)
-    try:
+    with started(model) as slave:
         names = comfort_outputs(slave)
-        drive(slave, model, dt, 0, half, names)
+        drive(slave, dt, 0, half, names)
         blob = slave.fmu.serializeFMUstate(slave.fmu.getFMUstate())
-        expected, _ = drive(slave, model, dt, half, 2 * half, names)
-    finally:
-        slave.close()
-    other = started(model, name="other")
-    try:
-        drive(other, model, dt, 0, 7, names)
+        expected, _ = drive(slave, dt, half, 2 * half, names)
+    with started(model, name="other") as other:
+        drive(other, dt, 0, 7, names)
         other.fmu.setFMUstate(other.fmu.deSerializeFMUstate(blob))
-        again, _ = drive(other, model, dt, half, 2 * half, names)
-    finally:
-        other.close()
+        again, _ = drive(other, dt, half, 2 * half, names)
     assert np.array_equal(again, expected)
-    statistics = [v for n, v in zip(names, expected) if n.endswith(("_rms", "vdv", "msdv"))]
-    assert np.all(np.array(statistics) > 0), dict(zip(names, expected))
+    motion = [v for n, v in zip(names, expected) if n.endswith(("_rms", "vdv", "msdv"))]
+    assert np.all(np.array(motion) > 0), dict(zip(names, expected))
 
 
 @pytest.mark.parametrize("model", model_identifiers())
 def test_disabled_outputs_are_zero(model):
-    slave = started(model, enabled=False)
-    try:
-        names = comfort_outputs(slave)
-        values, _ = drive(slave, model, 1e-3, 0, 100, names)
-    finally:
-        slave.close()
+    _, values = statistics(model, 1e-3, 100, enabled=False)
     assert np.all(values == 0)
 
 
@@ -155,8 +166,7 @@ def test_tire_load_figures(model):
     samples are 1 ms apart on a road kinked every 10 ms); force_rms agrees with the trapezoidal
     r.m.s. of the samples within 1 %."""
     gravity = 9.5
-    slave = started(model, parameters={"gravity": gravity})
-    try:
+    with started(model, parameters={"gravity": gravity}) as slave:
         p = {v.name: float(v.start) for v in slave.md.modelVariables
              if v.causality == "parameter" and v.type in ("Real", "Integer")}
         p["gravity"] = gravity
@@ -164,9 +174,7 @@ def test_tire_load_figures(model):
         names = [f"{t}.{f}" for t in loads for f in
                  ("force_rms", "force_rms_ratio", "load_min", "lift_off_margin")]
         forces = [f"{t}.force" for t in loads]
-        values, samples = drive(slave, model, 1e-3, 0, 1000, names, record=forces)
-    finally:
-        slave.close()
+        values, samples = drive(slave, 1e-3, 0, 1000, names, record=forces)
     got = dict(zip(names, values))
     for j, (tire, load) in enumerate(loads.items()):
         f = samples[:, j]
@@ -186,15 +194,12 @@ def test_crest_factor_against_the_sampled_peak(model):
     """crest_factor * a_w_rms is the peak |a_w|: at least the largest sampled |a_w| (the exact
     or tracked maximum between samples; 1e-6 for the integrated models' tolerance) and within
     2 % of it (samples 1 ms apart)."""
-    slave = started(model)
-    try:
+    with started(model) as slave:
         prefixes = sorted({n.rsplit(".", 1)[0] for n in comfort_outputs(slave)
                            if n.endswith(".crest_factor")})
         names = [f"{p}.{f}" for p in prefixes for f in ("crest_factor", "a_w_rms")]
-        values, samples = drive(slave, model, 1e-3, 0, 1000, names,
+        values, samples = drive(slave, 1e-3, 0, 1000, names,
                                 record=[f"{p}.a_w" for p in prefixes])
-    finally:
-        slave.close()
     got = dict(zip(names, values))
     slack = 1e-6 if model in INTEGRATED else 1e-9
     for j, prefix in enumerate(prefixes):
@@ -243,9 +248,9 @@ def test_msdv_of_a_sine(f):
     h_a = s**2 * (damping * s + stiffness) / (mass * s**2 + damping * s + stiffness)
     main = amplitude * np.sinc(f * dt) ** 2
     expected = (wf(f) * np.abs(h_a) * main) ** 2 / 2 * (t1 - t0)
-    slave = started("QuarterCar1DOF", parameters={
-        "sprung_mass": mass, "spring_stiffness": stiffness, "damping_coefficient": damping})
-    try:
+    with started("QuarterCar1DOF", parameters={
+            "sprung_mass": mass, "spring_stiffness": stiffness,
+            "damping_coefficient": damping}) as slave:
         def run(k0, k1):
             for k in range(k0, k1):
                 h0 = amplitude * np.sin(2 * np.pi * f * k * dt)
@@ -256,8 +261,6 @@ def test_msdv_of_a_sine(f):
 
         first = run(0, round(t0 / dt))
         second = run(round(t0 / dt), round(t1 / dt))
-    finally:
-        slave.close()
     assert second**2 - first**2 == pytest.approx(expected, rel=1e-6)
 
 
@@ -268,16 +271,8 @@ def test_integrated_statistics_step_size_independent(model):
     the 1e-2 s knots agree within the integration tolerance (rtol 1e-8 by default; 1e-6
     relative as for the models' own outputs, 1e-5 for the tracked maxima, whose kinks the step
     control resolves to the tolerance only)."""
-    results = []
-    for dt in [1e-3, 1e-2]:
-        slave = started(model)
-        try:
-            names = comfort_outputs(slave)
-            values, _ = drive(slave, model, dt, 0, round(1.0 / dt), names)
-            results.append(values)
-        finally:
-            slave.close()
-    for name, a, b in zip(names, *results):
+    (names, fine), (_, coarse) = (statistics(model, dt, round(1.0 / dt)) for dt in [1e-3, 1e-2])
+    for name, a, b in zip(names, fine, coarse):
         tracked = name.endswith(("mtvv", "crest_factor"))
         tolerance = 1e-5 if tracked else 1e-6
         assert b == pytest.approx(a, rel=tolerance, abs=1e-12), name
@@ -293,17 +288,10 @@ def test_exact_statistics_step_size_independent(model, parameters):
     """The linear models: every comfort output at t = 1 s for steps 1e-4, 1e-3 and 1e-2 s on the
     road linear between 1e-2 s knots (front and rear alike) agree to 1e-9 relative (issue 10):
     exact over each step up to round-off (10 000 steps) and the located maxima (Newton)."""
-    results = []
-    for dt in [1e-4, 1e-3, 1e-2]:
-        slave = started(model, parameters=parameters)
-        try:
-            names = comfort_outputs(slave)
-            values, _ = drive(slave, model, dt, 0, round(1.0 / dt), names)
-            results.append(values)
-        finally:
-            slave.close()
-    for other in results[1:]:
-        for name, a, b in zip(names, results[0], other):
+    (names, reference), *others = (statistics(model, dt, round(1.0 / dt), parameters=parameters)
+                                   for dt in [1e-4, 1e-3, 1e-2])
+    for _, other in others:
+        for name, a, b in zip(names, reference, other):
             assert b == pytest.approx(a, rel=1e-9, abs=1e-12), name
 
 
@@ -312,24 +300,12 @@ def test_reset_clears_the_accumulators(model):
     """fmi2Reset after a run, then the same initialization and road: the comfort outputs equal
     those of a fresh instance bit for bit (filters and accumulators start over)."""
     dt, steps = 1e-3, 200
-    fresh = started(model)
-    try:
-        names = comfort_outputs(fresh)
-        expected, _ = drive(fresh, model, dt, 0, steps, names)
-    finally:
-        fresh.close()
-    slave = started(model, name="reused")
-    try:
-        drive(slave, model, dt, 0, 150, names)
+    names, expected = statistics(model, dt, steps)
+    with started(model, name="reused") as slave:
+        drive(slave, dt, 0, 150, names)
         slave.fmu.reset()
-        slave.fmu.setupExperiment(startTime=0.0)
-        slave.fmu.setBoolean([slave.vr["comfort.enabled"]], [True])
-        slave.set(**(OFF_PLANE if model.startswith("Roll") else {}))
-        slave.fmu.enterInitializationMode()
-        slave.fmu.exitInitializationMode()
-        again, _ = drive(slave, model, dt, 0, steps, names)
-    finally:
-        slave.close()
+        initialize(slave, model)
+        again, _ = drive(slave, dt, 0, steps, names)
     assert np.array_equal(again, expected)
 
 
@@ -338,14 +314,11 @@ def test_travel_maxima_against_the_sampled_deflection(model):
     """suspension[.axle].travel_max_jounce / _rebound are the largest deflection either way,
     located on the exact solution: at least the largest sampled value and within 1e-3 relative
     of it (samples 0.1 ms apart along a road that bends every 10 ms)."""
-    slave = started(model)
     axles = ["suspension"] if model.startswith("Quarter") else ["suspension.front", "suspension.rear"]
-    try:
+    with started(model) as slave:
         names = [f"{a}.travel_max_{w}" for a in axles for w in ("jounce", "rebound")]
-        values, samples = drive(slave, model, 1e-4, 0, 10_000, names,
+        values, samples = drive(slave, 1e-4, 0, 10_000, names,
                                 record=[f"{a}.deflection" for a in axles])
-    finally:
-        slave.close()
     got = dict(zip(names, values))
     for j, axle in enumerate(axles):
         for way, sampled in (("jounce", samples[:, j].max()), ("rebound", -samples[:, j].min())):

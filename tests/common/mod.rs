@@ -2,6 +2,8 @@
 //! exactly as an importing tool does.
 #![allow(dead_code)]
 
+pub mod analysis;
+
 use std::path::PathBuf;
 
 use fmi::fmi2::import::Fmi2Import;
