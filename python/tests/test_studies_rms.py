@@ -19,11 +19,12 @@ Gaussian process. The time mean m of x^2 over a duration T has, for T much longe
 correlation time, variance (2/T) int R(tau)^2 dtau (Isserlis: cov(x^2(t), x^2(t + tau)) =
 2 R(tau)^2), and int R^2 dtau = (1/2) int G^2 df (Parseval, G the one-sided PSD in Hz): a relative
 standard error sqrt(1/(B_e T)) with the effective bandwidth B_e = (int G df)^2 / int G^2 df
-(B_e = B for a flat band of width B). N independent seeds of duration T each: 1/sqrt(B_e N T) on the pooled mean square, half that on
-the r.m.s. B_e is estimated from a separate run's Welch PSD; the periodogram noise inflates
-int G^2 (by about 1 + 1/K for K averaged segments), so B_e comes out low and the bound wider:
-conservative. The bound is 4.5 sigma plus the deterministic errors: 2e-3 for the settling (see
-SETTLE) and the road's synthesis on bins of 1/819 cycles/m, plus the communication step.
+(B_e = B for a flat band of width B). N independent seeds of duration T each: 1/sqrt(B_e N T)
+on the pooled mean square, half that on the r.m.s. B_e is estimated from a separate run's
+Welch PSD; the periodogram noise inflates int G^2 (by about 1 + 1/K for K averaged segments),
+so B_e comes out low and the bound wider: conservative. The bound is 4.5 sigma plus the
+deterministic errors: 2e-3 for the settling (see SETTLE) and the road's synthesis on bins of
+1/819 cycles/m, plus the communication step.
 
 The step. The vehicle follows each road input as the tangent line h + h_dot (tau - t) over a
 step dt (README, "Road-input semantics"): a deterministic error of order dt^2 for a given road.
@@ -31,16 +32,16 @@ It is measured, not guessed: the PSD run's road (same seed) is run again at dt/2
 seconds and both are compared at the same instants (every other fine sample), so the road's
 randomness cancels. With e(dt) = q e(dt/2) (q = 4 for dt^2), the difference is e (1 - 1/q) and
 e = 4/3 of it; the bound takes twice that, which covers e for any q >= 1.6 (measured here: q =
-4.4-5 for the quarter and half cars, 11 for Roll3DOF). Measured errors at 1 ms, against a
+4.2-5 for the quarter and half cars, 11 for Roll3DOF). Measured errors at 1 ms, against a
 0.25 ms run: 0.02-0.05 % (quarter and half cars), 0.05-0.09 % (Roll3DOF); 0.07-0.2 % and
 0.6-1.1 % at 2 ms. (The estimate used before, twice the PSD-weighted (2 pi f dt)^2 / 6 of the
 response, was 20-50 times the measured error for the tire loads and the roll model, whose
 outputs take the exact road height at the communication points.) The segment stitching of the
 road keeps the variance at every point (docs/road.md).
 
-Cost. Every run is an fmpy loop of one communication step per dt (QuarterCar2DOF's comfort
-statistics add about 0.25 ms per simulated millisecond whatever the step). Each vehicle gets
-the record length and step its outputs need (RUNS): the statistical term falls as
+Cost. Every run is an fmpy loop of one communication step per dt (with its comfort statistics
+QuarterCar2DOF costs three to five times as much per simulated second, whatever the step).
+Each vehicle gets the record length and step its outputs need (RUNS): the statistical term falls as
 1/sqrt(B_e N T), so the half car's seat.a (B_e 4 Hz) needs the longest record and the roll
 model's outputs (B_e 40-80 Hz: the slope of two tracks that decorrelate at short wavelengths)
 the shortest; 2 ms where the step error stays below 0.2 %. Whatever the lengths, every bound
