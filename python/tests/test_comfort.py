@@ -124,12 +124,14 @@ def test_sine_road_closed_forms(f):
     assert second["suspension.travel_max_rebound"] >= deflection * (1 - 1e-6)
 
 
+KINKS = np.arange(0.0, 1.02, 0.01)
+KINK_HEIGHTS = 0.01 + np.cumsum(np.random.default_rng(7).normal(0.0, 0.004, KINKS.size))
+
+
 def kinked(t):
-    """A piecewise-linear road, kinks every 0.01 s, starting away from zero."""
-    knots = np.arange(0.0, 1.02, 0.01)
-    rng = np.random.default_rng(7)
-    heights = 0.01 + np.cumsum(rng.normal(0.0, 0.004, knots.size))
-    return float(np.interp(t, knots, heights))
+    """A piecewise-linear road, kinks every 0.01 s, starting away from zero (the knots drawn
+    once: the tests call this at every step)."""
+    return float(np.interp(t, KINKS, KINK_HEIGHTS))
 
 
 STARTS = {
