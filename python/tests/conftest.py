@@ -33,7 +33,9 @@ def run_readme_snippet(marker):
     """Runs the README's first ```python block that contains `marker`, as written, from the
     repository root (its FMU paths are relative to it); returns what it printed."""
     readme = (ROOT / "README.md").read_text()
-    snippet = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if marker in b)
+    snippet = next((b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if marker in b),
+                   None)
+    assert snippet is not None, f"no ```python block with {marker!r} in README.md"
     out = io.StringIO()
     cwd = os.getcwd()
     os.chdir(ROOT)

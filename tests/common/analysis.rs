@@ -43,7 +43,10 @@ pub fn class_c(m: &Model, speed: f64, track: f64) -> RoadCase {
 
 /// ∫ f(ω) dω over [ω₁, ω₂] by composite Simpson in u = ln ω with `panels` (even) panels.
 pub fn simpson_ln(f: impl Fn(f64) -> f64, (w1, w2): (f64, f64), panels: usize) -> f64 {
-    assert!(panels.is_multiple_of(2), "Simpson needs an even number of panels");
+    assert!(
+        panels.is_multiple_of(2),
+        "Simpson needs an even number of panels"
+    );
     let (a, b) = (w1.ln(), w2.ln());
     let h = (b - a) / panels as f64;
     let g = |u: f64| {
