@@ -166,10 +166,13 @@ fn variance_is_the_integral_of_the_psd() {
     let mut sum = 0.0;
     let mut n = 0;
     for seed in [21, 22] {
+        // The left track only (the right one has the same variance, and sampling is the cost).
         let mut road = RandomRoad::new(spec(seed)).unwrap();
-        let tracks = sample(&mut road, 20_000.0);
-        sum += tracks[0].iter().map(|h| h * h).sum::<f64>();
-        n += tracks[0].len();
+        let count = (20_000.0 / DX) as usize;
+        sum += (0..count)
+            .map(|i| road.jet(0, i as f64 * DX).value().powi(2))
+            .sum::<f64>();
+        n += count;
     }
     let mean_square = sum / n as f64;
     let exact = spec(0).spectrum.variance(SpatialBand::default());
