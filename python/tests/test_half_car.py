@@ -437,7 +437,7 @@ def test_declared_dependencies_are_exact(ident, params):
     try:
         for out in s.md.outputs:
             if out.variable.type != "Real":
-                continue  # directional derivatives are of Real variables only (FMI 2.0, 4.2.1)
+                continue  # fmi2GetDirectionalDerivative is defined for Real variables only
             declared = {d.name for d in (out.dependencies or [])}
             for name in INPUTS:
                 d = s.fmu.getDirectionalDerivative([out.variable.valueReference],
