@@ -397,6 +397,8 @@ def test_declared_dependencies_cover_the_sticking_car():
     try:
         assert s.get("friction.front.sticking", "friction.rear.sticking") == [1.0, 1.0]
         for out in s.md.outputs:
+            if out.variable.type != "Real":
+                continue  # fmi2GetDirectionalDerivative is defined for Real variables only
             declared = {d.name for d in (out.dependencies or [])}
             for name in INPUTS:
                 d = s.fmu.getDirectionalDerivative([out.variable.valueReference],
