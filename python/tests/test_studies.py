@@ -8,18 +8,22 @@ import shlex
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
+from scipy import integrate, signal
 
 from conftest import FMU_DIR, ROOT, fmu_path
 
-try:
-    import ride_studies
-except ImportError:  # not installed (scripts/setup.sh --python installs it): use the source
-    sys.path.insert(0, str(ROOT / "python" / "ride_studies"))
-    import ride_studies
+# This repository's package first (an installed one may be another checkout's), also for the
+# LocalCluster's worker processes.
+SOURCE = str(ROOT / "python" / "ride_studies")
+sys.path.insert(0, SOURCE)
+os.environ["PYTHONPATH"] = os.pathsep.join([SOURCE] + [p for p in [os.environ.get("PYTHONPATH")] if p])
 
-from ride_studies import Study, run, run_serial
+import ride_studies  # noqa: E402
+
+from ride_studies import Study, run, run_serial  # noqa: E402
 
 MODELS = ["QuarterCar2DOF", "HalfCarPitch4DOF", "Roll3DOF"]
 DAMPERS = {"QuarterCar2DOF": "damping_coefficient", "HalfCarPitch4DOF": "front.damping_coefficient",
@@ -103,21 +107,22 @@ def test_cli_on_a_scheduler_address(client, tmp_path):
     assert "2 of 4 points done" in done.stdout
 
 
-def test_readme_study_command_runs(client, tmp_path):
-    """The README's example command, shortened (later options win in argparse) and sent to the
-    test's cluster: every point completes and the CSV has the figures the README lists."""
+def test_readme_study_command_runs(tmp_path):
+    """The README's example command exactly as written (its own LocalCluster, its --out), from
+    a scratch directory holding the README's `.venv` and `target/`: every point completes and
+    the CSV has the figures the README lists."""
     readme = (ROOT / "README.md").read_text()
     line = re.search(r"^    (\.venv/bin/python -m ride_studies run .*)$", readme, re.M).group(1)
-    args = shlex.split(line)[1:] + ["--duration", "0.3", "--settle", "0.1", "--no-progress",
-                                    "--scheduler", client.cluster.scheduler_address,
-                                    "--out", str(tmp_path / "example.csv")]
-    done = subprocess.run([sys.executable] + args, capture_output=True, text=True, cwd=ROOT,
-                          env={**os.environ, "PYTHONPATH": str(ROOT / "python" / "ride_studies")})
+    (tmp_path / ".venv").symlink_to(ROOT / ".venv")
+    (tmp_path / "target").mkdir()
+    done = subprocess.run(shlex.split(line), capture_output=True, text=True, cwd=tmp_path,
+                          env={**os.environ, "PYTHONPATH": SOURCE})
     assert done.returncode == 0, done.stderr
-    df = pd.read_csv(tmp_path / "example.csv")
+    df = pd.read_csv(tmp_path / "target" / "study.csv")
     assert len(df) == 24 and df["error"].isna().all()
     for column in ("a_rms", "load_ratio[tire.force]", "max_abs[suspension.deflection]", "a_w_rms"):
         assert column in df
+    assert (df["a_rms"] > 0).all() and df["a_rms"].nunique() == 24
 
 
 def test_readme_python_api_snippet_runs(tmp_path):
@@ -137,3 +142,61 @@ def test_readme_python_api_snippet_runs(tmp_path):
     # More damping than Example 26.10's gives a harsher ride on this road (Remark 26.5).
     by_scale = df.groupby("damping_scale")["a_rms"].mean()
     assert by_scale[2.0] > by_scale[1.0]
+
+
+def _second_order(numerator, hz, q):
+    """(numerator, s^2 + w/q s + w^2) with w = 2 pi hz."""
+    w = 2 * np.pi * hz
+    return np.asarray(numerator, dtype=float), np.array([1.0, w / q, w * w])
+
+
+def iso_weighting(f3, f4, q4, step=None):
+    """ISO 2631-1 Annex A as a scipy system, written here from Table A.2 (not the crate's code):
+    band limit (high pass 0.4 Hz, low pass 100 Hz, Q = 1/sqrt 2), a-v transition
+    (s + w3) w4^2 / (w3 (s^2 + w4/q4 s + w4^2)), optionally the upward step (f5, Q5, f6, Q6)."""
+    q1, w2, w3, w4 = 1 / math.sqrt(2), 2 * np.pi * 100, 2 * np.pi * f3, 2 * np.pi * f4
+    parts = [_second_order([1.0, 0.0, 0.0], 0.4, q1), _second_order([w2 * w2], 100, q1),
+             _second_order(np.array([1.0, w3]) * w4 * w4 / w3, f4, q4)]
+    if step:
+        f5, q5, f6, q6 = step
+        parts.append(_second_order(_second_order([], f5, q5)[1], f6, q6))
+    num, den = np.array([1.0]), np.array([1.0])
+    for n, d in parts:
+        num, den = np.polymul(num, n), np.polymul(den, d)
+    return signal.lti(num, den)
+
+
+# The comfort output of each model and its weighting: W_k on the half car's seat, W_d on the
+# roll model's lateral passenger acceleration (ISO 2631-1 Table A.2).
+WEIGHTED_CASES = {
+    "HalfCarPitch4DOF": ("seat.a", iso_weighting(12.5, 12.5, 0.63, (2.37, 0.91, 3.35, 0.91))),
+    "Roll3DOF": ("passenger.lateral_acceleration", iso_weighting(2.0, 2.0, 0.63)),
+}
+
+
+@pytest.mark.parametrize("model", WEIGHTED_CASES)
+def test_weighted_figure_of_a_half_car_and_a_roll_model(model):
+    """With comfort.enabled, a_w_rms is finite and is the r.m.s. over [settle, settle + duration]
+    of the comfort output weighted here with scipy (lsim of the Annex A filter from rest on the
+    sampled output of a run from t = 0, trapezoid). Tolerance 3e-3: lsim interpolates the 1 ms
+    samples linearly, a relative error of order (2 pi f dt)^2 / 12 per harmonic (3e-4 at 10 Hz,
+    1.3e-3 at 20 Hz, where the roll model's lateral acceleration still has content)."""
+    comfort, weighting = WEIGHTED_CASES[model]
+    settle, duration, step = 1.0, 3.0, 1e-3
+    road = {"random.class": 3, "vehicle.speed": 25.0, "random.seed": 7}
+    paths = (fmu_path(model), fmu_path("RoadProfile"))
+    row, _ = ride_studies.simulate(*paths, {"comfort.enabled": True}, road, duration, step, settle)
+    _, full = ride_studies.simulate(*paths, {"comfort.enabled": True}, road, settle + duration,
+                                    step, 0.0)
+    t = np.arange(len(full[comfort])) * step
+    _, a_w, _ = signal.lsim(weighting, full[comfort], t)
+    window = t >= settle - step / 2
+    expected = math.sqrt(integrate.trapezoid(a_w[window] ** 2, t[window]) / duration)
+    whole_run = math.sqrt(integrate.trapezoid(a_w ** 2, t) / (settle + duration))
+    print(f"{model}: a_w_rms {row['a_w_rms']:.6g}, scipy {expected:.6g}, "
+          f"error {row['a_w_rms'] / expected - 1:+.2e}; with the settling {whole_run:.6g}")
+    assert row["comfort_output"] == comfort
+    assert math.isfinite(row["a_w_rms"]) and row["a_w_rms"] > 0
+    assert row["a_w_rms"] == pytest.approx(expected, rel=3e-3)
+    # the weighting matters here (the test would see a figure of the unweighted output)
+    assert abs(row["a_rms"] / expected - 1) > 0.1

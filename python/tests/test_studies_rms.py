@@ -150,7 +150,9 @@ def test_comfort_figures(case):
     assert df["comfort_output"].eq(comfort).all()
     assert np.array_equal(df["a_rms"], df[f"rms[{comfort}]"])
     if model == "QuarterCar2DOF":
-        assert np.array_equal(df["a_w_rms"], df["rms[comfort.body.a_w]"])
+        # a_w_rms is the FMU's exact accumulator over the window, rms[] the 1 ms samples' mean
+        # square: they differ by the rectangle rule's error, (2 pi f dt)^2/12 = 3e-4 at 10 Hz.
+        assert np.allclose(df["a_w_rms"], df["rms[comfort.body.a_w]"], rtol=1e-3, atol=0)
         # Example 26.3's masses on the tire times the FMU's own `gravity` parameter (its start)
         gravity = next(float(v.start) for v in read_model_description(str(fmu_path(model)))
                        .modelVariables if v.name == "gravity")
@@ -158,5 +160,5 @@ def test_comfort_figures(case):
         static = (250.0 + 25.0) * gravity
         ratio = df["rms[tire.force]"] / static
         assert np.allclose(df["load_ratio[tire.force]"], ratio, rtol=1e-15, atol=0)
-    else:
+    else:  # comfort.enabled is false for these (test_studies.py has them with it)
         assert df["a_w_rms"].isna().all()

@@ -126,7 +126,8 @@ def simulate(vehicle_path, road_path, vehicle_values, road_values, duration, ste
         series = _run(vehicle, road, inputs, outputs, stop, step)
         skip = int(round(settle / step))
         values = {n: series[skip:, i] for i, n in enumerate(outputs)}
-        return figures(vehicle.md, vehicle, values), values
+        end = int(round(stop / step)) * step  # the last communication point
+        return figures(vehicle.md, vehicle, values, settle=skip * step, duration=end - skip * step), values
     finally:
         for instance in (road, vehicle):
             if instance is not None:

@@ -9,10 +9,14 @@
 - `load_ratio[<tire force>]`: r.m.s. dynamic tire load over the static load, where the static
   load follows from the vehicle's masses (static_load below), else absent;
 - `max_abs[<suspension deflection>]`: the maximum suspension travel from static equilibrium;
-- `a_w_rms`: ISO 2631-1 frequency-weighted r.m.s. of the comfort output, from the first
-  weighted output named in WEIGHTED that the vehicle has (the quarter cars' `comfort.body.a_w`
-  with `comfort.enabled` = true), NaN without one (or when it is 0 throughout: disabled). `ride-comfort analyze` reports the same
-  figure in the frequency domain (`weighted_rms` of the comfort output).
+- `a_w_rms`: ISO 2631-1 frequency-weighted r.m.s. of the comfort output over the evaluated
+  window, from the FMU's own exact accumulator WEIGHTED[comfort output] + "_rms" (the r.m.s.
+  since t = 0, exact over each step): with R(t) that output, the mean square over
+  [settle, settle + duration] is (R(end)^2 (settle + duration) - R(settle)^2 settle) / duration.
+  Where the FMU has the weighted signal but no accumulator, the sampled r.m.s. of the signal;
+  NaN without one, or when comfort.enabled is false (the weighted outputs are 0 throughout).
+  `ride-comfort analyze` reports the same figure in the frequency domain (`weighted_rms` of the
+  comfort output).
 """
 import math
 
@@ -21,13 +25,19 @@ import numpy as np
 STANDARD_GRAVITY = 9.80665  # m/s^2
 
 COMFORT_OUTPUTS = ("seat.a", "body.a", "passenger.lateral_acceleration")
-# ISO 2631-1 weighted comfort outputs, searched in this order once the FMUs provide them.
-WEIGHTED = ("seat.a_w", "comfort.body.a_w", "body.a_w", "passenger.lateral_acceleration_w")
+# The ISO 2631-1 weighted output of each comfort output (the model XMLs' comfort.* names:
+# W_k on seat.a and body.a, W_d on the roll models' passenger.lateral_acceleration).
+WEIGHTED = {"seat.a": "comfort.seat.a_w", "body.a": "comfort.body.a_w",
+            "passenger.lateral_acceleration": "comfort.passenger.lateral.a_w"}
 
 
 def _is_rms_output(name):
-    return (name.endswith(".a") or name.endswith("acceleration") or name in WEIGHTED
+    return (name.endswith(".a") or name.endswith("acceleration") or name in WEIGHTED.values()
             or (name.startswith("tire") and name.endswith((".force", ".moment"))))
+
+
+def _is_weighted_rms(name):
+    return name.endswith("_rms") and name[:-len("_rms")] in WEIGHTED.values()
 
 
 def _is_travel(name):
@@ -37,15 +47,16 @@ def _is_travel(name):
 def recorded_outputs(md):
     """Names of the vehicle outputs the figures need."""
     return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"
-            and (_is_rms_output(v.name) or _is_travel(v.name))]
+            and (_is_rms_output(v.name) or _is_travel(v.name) or _is_weighted_rms(v.name))]
 
 
 def rms(x):
     return float(np.sqrt(np.mean(np.square(x))))
 
 
-def figures(md, vehicle, values):
-    """The figures from the recorded output series `values` {name: array}."""
+def figures(md, vehicle, values, settle=None, duration=None):
+    """The figures from the recorded output series `values` {name: array} at the communication
+    points of [settle, settle + duration] (first and last row at those times)."""
     row = {}
     for name, x in values.items():
         if _is_rms_output(name):
@@ -55,15 +66,23 @@ def figures(md, vehicle, values):
     comfort = next((n for n in COMFORT_OUTPUTS if n in values), None)
     row["comfort_output"] = comfort
     row["a_rms"] = row[f"rms[{comfort}]"] if comfort else math.nan
-    weighted = next((n for n in WEIGHTED if n in values), None)
-    # A disabled comfort output is 0 throughout (comfort.enabled false): no figure.
-    if weighted and comfort and not np.any(values[weighted]) and np.any(values[comfort]):
-        weighted = None
-    row["a_w_rms"] = row[f"rms[{weighted}]"] if weighted else math.nan
+    row["a_w_rms"] = _weighted_rms(values, WEIGHTED.get(comfort), settle, duration)
     for name, load in static_load(vehicle).items():
         if f"rms[{name}]" in row:
             row[f"load_ratio[{name}]"] = row[f"rms[{name}]"] / load
     return row
+
+
+def _weighted_rms(values, weighted, settle, duration):
+    """a_w_rms of the evaluated window (module doc), NaN without a weighted output."""
+    if weighted not in values or not np.any(values[weighted]):
+        return math.nan  # no weighted output, or 0 throughout: comfort.enabled is false
+    accumulated = values.get(weighted + "_rms")
+    if accumulated is None or settle is None or duration is None:
+        return rms(values[weighted])
+    stop = settle + duration
+    mean_square = (accumulated[-1] ** 2 * stop - accumulated[0] ** 2 * settle) / duration
+    return math.sqrt(max(mean_square, 0.0))  # max: round-off of a difference of squares
 
 
 def static_load(vehicle):
