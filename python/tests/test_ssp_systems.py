@@ -18,10 +18,10 @@ from conftest import Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SSP_DIR = ROOT / "target" / "ssp"
-SYSTEMS = {
-    "RoadQuarterCar2DOF": ("QuarterCar2DOF", ["body.z", "tire.force"], 0.6),
-    "RoadHalfCarPitch4DOF": ("HalfCarPitch4DOF", ["body.z", "body.pitch"], 2.0),
-    "RoadRoll3DOF": ("Roll3DOF", ["body.roll"], 1.5),
+SYSTEMS = {  # the outputs compared are the vehicle outputs each SSD declares (src/ssp)
+    "RoadQuarterCar2DOF": ("QuarterCar2DOF", ["body.z", "body.a", "tire.force"], 0.6),
+    "RoadHalfCarPitch4DOF": ("HalfCarPitch4DOF", ["body.z", "body.pitch", "seat.a"], 2.0),
+    "RoadRoll3DOF": ("Roll3DOF", ["body.roll", "passenger.lateral_acceleration"], 1.5),
 }
 
 
@@ -64,10 +64,11 @@ def instance(model, name, parameters):
     return s
 
 
-def reference(name, dt, stop, outputs, initial_transfer=True):
+def reference(name, dt, stop, outputs, initial_transfer=True, clock="libcosim"):
     """The connected system stepped here: at every communication point the vehicle's inputs
     are the road's outputs, then both step (a fixed-step Jacobi master, as libcosim's).
-    `initial_transfer=False` starts the inputs at 0, as fmpy's SSP master does."""
+    `initial_transfer=False` starts the inputs at 0, as fmpy's SSP master does; clock "fmpy"
+    forms the times as fmpy's SSP master does (t += dt, every step of size dt)."""
     parameters, connections = bindings(name)
     road = instance("RoadProfile", "road", parameters.get("road", {}))
     car = instance(SYSTEMS[name][0], "vehicle", parameters.get("vehicle", {}))
@@ -84,10 +85,15 @@ def reference(name, dt, stop, outputs, initial_transfer=True):
     # the step is t_{k+1} - t_k in doubles (the distances then agree bit for bit, which matters
     # where a communication point falls on a kink of the road: the end of the bump)
     ns = int(round(dt * 1e9))
+    t = 0.0
     for k in range(int(round(stop / dt))):
-        t0, t1 = k * ns / 1e9, (k + 1) * ns / 1e9
-        road.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
-        car.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
+        if clock == "fmpy":
+            t0, h = t, dt
+            t += dt
+        else:
+            t0, h = k * ns / 1e9, (k + 1) * ns / 1e9 - k * ns / 1e9
+        road.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=h)
+        car.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=h)
         out.append(car.get(*outputs))  # sampled after the step, before the new inputs (libcosim)
         transfer()
     road.close()
@@ -139,6 +145,14 @@ def test_libcosim_equals_the_reference_master(name):
 
 @pytest.mark.parametrize("name", SYSTEMS)
 def test_fmpy_ssp_master_equals_the_reference_master(name):
+    """fmpy's SSP master on the package records the connectors: the road's outputs and the
+    vehicle outputs the SSD declares as observed (the results a user of the SSP sees). They
+    equal, to 1e-9 of the largest value (round-off), the reference master's run started and
+    clocked as fmpy's master: the inputs at 0 (fmpy does no initial transfer) and the times
+    accumulated t += dt. The clock matters: the bump ends (a kink, h_dot jumps from -31 m/s to
+    0) exactly on the communication point 0.06 s, so a step whose summed distance falls a
+    round-off short of the end holds the bump's slope for one step (1e-4 m in body.z, seen
+    with libcosim's integer-nanosecond clock)."""
     _, outputs, stop = SYSTEMS[name]
     dt = 1e-3
     parameters, _ = bindings(name)
@@ -151,16 +165,16 @@ def test_fmpy_ssp_master_equals_the_reference_master(name):
             p.type, p.value = kind, (value == "true" if kind == "Boolean" else value)
             pset.parameters.append(p)
     result = simulate_ssp(ssp(name), stop_time=stop, step_size=dt, parameter_set=pset)
-    ref = reference(name, dt, stop, outputs, initial_transfer=False)[1:]
-    n = min(len(result), len(ref))
+    ref = reference(name, dt, stop, outputs, initial_transfer=False, clock="fmpy")[1:]
+    steps = int(round(stop / dt))
+    # fmpy steps while t < stop with t accumulated: the step count or one more
+    assert steps <= len(result) <= steps + 1, (len(result), steps)
     for j, o in enumerate(outputs):
-        got = result[f"vehicle.{o}"][:n] if f"vehicle.{o}" in result.dtype.names else None
-        if got is None:
-            continue  # fmpy records only connectors; body outputs are not connectors
-        assert np.max(np.abs(got - ref[:n, j])) < 1e-9 * np.max(np.abs(ref[:, j]))
-    # the road's connectors are recorded: they equal the reference road's outputs
-    road_h = [c for c in result.dtype.names if c.startswith("road.")]
-    assert road_h
+        got = result[f"vehicle.{o}"][:steps]  # KeyError: not an observed connector
+        scale = np.max(np.abs(ref[:, j]))
+        assert scale > 0 and np.all(np.isfinite(got)), o
+        assert np.max(np.abs(got - ref[:, j])) < 1e-9 * scale, o
+    assert any(c.startswith("road.") for c in result.dtype.names)
 
 
 def test_bump_system_matches_example_26_2_within_the_hold_error():

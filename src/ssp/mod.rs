@@ -27,12 +27,16 @@ pub struct Component {
     pub parameters: Vec<(&'static str, Value)>,
 }
 
-/// A system: components, connections (from, output) → (to, input), experiment.
+/// A system: components, connections (from, output) → (to, input), observed outputs,
+/// experiment.
 pub struct System {
     pub name: &'static str,
     pub description: &'static str,
     pub components: Vec<Component>,
     pub connections: Vec<(&'static str, &'static str, &'static str, &'static str)>,
+    /// (component, output): unconnected outputs declared as connectors too, the results a
+    /// master records (fmpy's SSP master records connectors only).
+    pub observed: Vec<(&'static str, &'static str)>,
     pub stop_time: f64,
     pub step_size: f64,
 }
@@ -50,6 +54,21 @@ fn road_to(
         .collect()
 }
 
+/// The start value of a variable of a model description (the one source of the value).
+fn start(model: &ModelDescription, name: &str) -> f64 {
+    model
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .and_then(|v| v.start)
+        .unwrap_or_else(|| panic!("{}: no start value of {name}", model.model_identifier))
+}
+
+/// The vehicle's outputs `names` as observed connectors.
+fn observe(names: &[&'static str]) -> Vec<(&'static str, &'static str)> {
+    names.iter().map(|&n| ("vehicle", n)).collect()
+}
+
 fn vehicle(model: &'static ModelDescription) -> Component {
     Component {
         name: "vehicle",
@@ -61,6 +80,12 @@ fn vehicle(model: &'static ModelDescription) -> Component {
 /// The three systems shipped: each a ready experiment of the chapter.
 pub fn systems() -> Vec<System> {
     use Value::*;
+    let half_car = &generated::HalfCarPitch4DOF::DESCRIPTION;
+    // l = a + b (Eq. 26.66) of the half car, and the roll model's road.wheelbase, from the
+    // models' start values.
+    let half_car_wheelbase =
+        start(half_car, "front.axle_distance") + start(half_car, "rear.axle_distance");
+    let roll_wheelbase = start(&generated::Roll3DOF::DESCRIPTION, "road.wheelbase");
     let road = |parameters: Vec<(&'static str, Value)>| Component {
         name: "road",
         model: &generated::RoadProfile::DESCRIPTION,
@@ -82,36 +107,38 @@ pub fn systems() -> Vec<System> {
                 vehicle(&generated::QuarterCar2DOF::DESCRIPTION),
             ],
             connections: road_to(&generated::QuarterCar2DOF::DESCRIPTION),
+            observed: observe(&["body.z", "body.a", "tire.force"]),
             stop_time: 1.0,
             step_size: 1e-3,
         },
         System {
             name: "RoadHalfCarPitch4DOF",
-            description: "HalfCarPitch4DOF (Example 26.10) over an ISO 8608 class C road (seed 1) at 20 m/s; the rear axle one wheelbase (a + b = 2.66 m) behind",
+            description: "HalfCarPitch4DOF (Example 26.10) over an ISO 8608 class C road (seed 1) at 20 m/s; the rear axle one wheelbase (a + b of the model's start values) behind",
             components: vec![
                 road(vec![
                     ("profile.kind", Integer(1)),
                     ("vehicle.speed", Real(20.0)),
                     ("axle_count", Integer(2)),
-                    ("wheelbase", Real(2.66)),
+                    ("wheelbase", Real(half_car_wheelbase)),
                     ("random.class", Integer(2)),
                     ("random.seed", Integer(1)),
                 ]),
                 vehicle(&generated::HalfCarPitch4DOF::DESCRIPTION),
             ],
-            connections: road_to(&generated::HalfCarPitch4DOF::DESCRIPTION),
+            connections: road_to(half_car),
+            observed: observe(&["body.z", "body.pitch", "seat.a"]),
             stop_time: 5.0,
             step_size: 1e-3,
         },
         System {
             name: "RoadRoll3DOF",
-            description: "Roll3DOF (Example 26.12) over the Example 26.11 ramp to a 5 deg transverse slope in 10 m at 30 m/s, wheelbase 2.66 m",
+            description: "Roll3DOF (Example 26.12) over the Example 26.11 ramp to a 5 deg transverse slope in 10 m at 30 m/s, the rear axle road.wheelbase (the model's start value) behind",
             components: vec![
                 road(vec![
                     ("profile.kind", Integer(3)),
                     ("vehicle.speed", Real(30.0)),
                     ("axle_count", Integer(2)),
-                    ("wheelbase", Real(2.66)),
+                    ("wheelbase", Real(roll_wheelbase)),
                     ("ramp.slope", Real(5f64.to_radians())),
                     ("ramp.length", Real(10.0)),
                     ("ramp.position", Real(0.0)),
@@ -119,6 +146,7 @@ pub fn systems() -> Vec<System> {
                 vehicle(&generated::Roll3DOF::DESCRIPTION),
             ],
             connections: road_to(&generated::Roll3DOF::DESCRIPTION),
+            observed: observe(&["body.roll", "passenger.lateral_acceleration"]),
             stop_time: 3.0,
             step_size: 1e-3,
         },
@@ -160,6 +188,16 @@ impl System {
                 }
             }
         }
+        for &(component, output) in &self.observed {
+            let c = find(component)?;
+            let v = c.model.variables.iter().find(|v| v.name == output);
+            if !v.is_some_and(|v| v.causality == Causality::Output) {
+                return Err(format!(
+                    "{}: {component}.{output} is not an output to observe",
+                    self.name
+                ));
+            }
+        }
         for c in &self.components {
             for (name, value) in &c.parameters {
                 let v = c.model.variables.iter().find(|v| v.name == *name);
@@ -183,15 +221,27 @@ impl System {
         Ok(())
     }
 
-    /// The connectors a component shows: the variables it takes part in connections with.
+    /// The connectors a component shows: the variables it takes part in connections with,
+    /// then its observed outputs.
     fn connectors(&self, component: &Component) -> Vec<(&'static str, &'static str, Kind)> {
-        let mut list = Vec::new();
+        let mut list: Vec<(&'static str, &'static str, Kind)> = Vec::new();
+        let mut add = |name: &'static str, kind: &'static str| {
+            if !list.iter().any(|(n, _, _)| *n == name) {
+                let v = component.model.variables.iter().find(|v| v.name == name);
+                list.push((name, kind, v.map_or(Kind::Real, |v| v.kind)));
+            }
+        };
         for &(from, output, to, input) in &self.connections {
-            for (side, name, kind) in [(from, output, "output"), (to, input, "input")] {
-                if side == component.name && !list.iter().any(|(n, _, _)| *n == name) {
-                    let v = component.model.variables.iter().find(|v| v.name == name);
-                    list.push((name, kind, v.map_or(Kind::Real, |v| v.kind)));
-                }
+            if from == component.name {
+                add(output, "output");
+            }
+            if to == component.name {
+                add(input, "input");
+            }
+        }
+        for &(c, output) in &self.observed {
+            if c == component.name {
+                add(output, "output");
             }
         }
         list
@@ -325,6 +375,56 @@ mod tests {
             let ssd = system.ssd();
             roxmltree::Document::parse(&ssd).unwrap();
         }
+    }
+
+    fn road_real(system: &System, name: &str) -> f64 {
+        match system.components[0]
+            .parameters
+            .iter()
+            .find(|(n, _)| *n == name)
+        {
+            Some((_, Value::Real(v))) => *v,
+            other => panic!("{}: road {name} is {other:?}", system.name),
+        }
+    }
+
+    #[test]
+    fn wheelbases_are_the_vehicles_start_values() {
+        let systems = systems();
+        // Example 26.10: a = 1.064 m, b = 1.596 m, l = a + b = 2.66 m (Eq. 26.66).
+        let half_car = &generated::HalfCarPitch4DOF::DESCRIPTION;
+        let (a, b) = (
+            start(half_car, "front.axle_distance"),
+            start(half_car, "rear.axle_distance"),
+        );
+        assert_eq!((a, b), (1.064, 1.596));
+        assert_eq!(road_real(&systems[1], "wheelbase"), a + b);
+        assert!((a + b - 2.66).abs() < 1e-12);
+        let roll = start(&generated::Roll3DOF::DESCRIPTION, "road.wheelbase");
+        assert_eq!(road_real(&systems[2], "wheelbase"), roll);
+    }
+
+    #[test]
+    fn observed_outputs_are_output_connectors() {
+        for system in systems() {
+            let ssd = system.ssd();
+            assert!(!system.observed.is_empty(), "{}", system.name);
+            for (_, output) in &system.observed {
+                let connector = format!("<ssd:Connector name=\"{output}\" kind=\"output\">");
+                assert_eq!(
+                    ssd.matches(&connector).count(),
+                    1,
+                    "{}: {output}",
+                    system.name
+                );
+            }
+        }
+        let mut system = systems().remove(0);
+        system.observed.push(("vehicle", "road.h"));
+        assert!(system.validate().unwrap_err().contains("vehicle.road.h"));
+        let mut system = systems().remove(0);
+        system.observed.push(("nobody", "body.z"));
+        assert!(system.validate().unwrap_err().contains("nobody"));
     }
 
     #[test]
