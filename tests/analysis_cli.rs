@@ -273,3 +273,81 @@ fn refusals_name_the_parameter() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("sprung_mass"), "{}", stderr(&o));
 }
+
+/// The damping sweep's optimum marker (Eq. 26.29, Eq. 26.121 for roll) is the library's:
+/// `damping_sweep.optimum.x` equals `sweep::optimum_scale` to a few ulp (serde_json writes
+/// the shortest round-trip decimal, but its default parser may miss the nearest double by an
+/// ulp), and for the quarter cars its figures equal the library's sweep point at
+/// that scale on the CLI's road (read back from the JSON; no coherence or weighting hook on a
+/// single wheel) to 1e-12. Models without an optimum say so in `optimum_basis`.
+#[test]
+fn damping_sweep_optimum_is_the_library_optimum() {
+    use ride_comfort::analysis::response::wheelbase;
+    use ride_comfort::analysis::sweep::{damping_sweep, optimum_basis, optimum_scale, NO_OPTIMUM};
+    use ride_comfort::analysis::{Hooks, Model, RoadCase, RELATIVE_TOLERANCE};
+    use ride_comfort::road::{RoadSpectrum, SpatialBand};
+    for id in ride_comfort::analysis::model_ids() {
+        let v = json(&["analyze", id, "--json", "--sweeps"]);
+        let sweep = &v["damping_sweep"];
+        let m = Model::new(id, &[]).unwrap();
+        assert_eq!(sweep["optimum_basis"], optimum_basis(&m), "{id}");
+        let Some(scale) = optimum_scale(&m) else {
+            assert!(sweep["optimum"].is_null(), "{id}");
+            assert_eq!(sweep["optimum_basis"], NO_OPTIMUM);
+            continue;
+        };
+        let optimum = &sweep["optimum"];
+        let x = optimum["x"].as_f64().unwrap();
+        assert!(
+            (x - scale).abs() <= 4.0 * f64::EPSILON * scale,
+            "{id}: {x} vs {scale}"
+        );
+        let expected = if id.starts_with("Roll") {
+            "Eq. 26.121 (roll)"
+        } else {
+            "Eq. 26.29 (quarter car)"
+        };
+        assert_eq!(sweep["optimum_basis"], expected, "{id}");
+        if !id.starts_with("QuarterCar") {
+            continue;
+        }
+        let road = &v["road"];
+        let band = road["band"].as_array().unwrap();
+        let case = RoadCase {
+            spectrum: RoadSpectrum::single(
+                road["coefficient"].as_f64().unwrap(),
+                road["exponent"].as_f64().unwrap(),
+            ),
+            speed: road["speed"].as_f64().unwrap(),
+            band: SpatialBand {
+                low: band[0].as_f64().unwrap(),
+                high: band[1].as_f64().unwrap(),
+            },
+            wheelbase: wheelbase(&m, 2.66),
+            track: 1.5,
+        };
+        let library = damping_sweep(
+            &m,
+            &case,
+            &[scale],
+            &Hooks::default(),
+            RELATIVE_TOLERANCE,
+            &mut |_, _| {},
+        )
+        .unwrap()
+        .remove(0);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(
+            close(
+                optimum["comfort_rms"].as_f64().unwrap(),
+                library.comfort_rms
+            ),
+            "{id}"
+        );
+        let holding = optimum["road_holding_rms"].as_array().unwrap();
+        assert_eq!(holding.len(), library.road_holding_rms.len());
+        for (got, want) in holding.iter().zip(&library.road_holding_rms) {
+            assert!(close(got.as_f64().unwrap(), *want), "{id}");
+        }
+    }
+}

@@ -410,3 +410,59 @@ fn fig_26_17_trade_off_ends() {
         grid[i_f]
     );
 }
+
+/// Example 26.6's natural frequencies. The chapter prints none for this example, only the
+/// mass matrix (258.33, 8.33; 8.33, 33.33 kg, the off-diagonal's sign per the errata) and the
+/// remark that K and c were chosen so that K γ and c δ are "practically identical" to
+/// Example 26.3's K = 25 kN/m, c = 2150 Ns/m (true of the printed, slipped γ = 0.0364,
+/// δ = 0.111: 25.48 kN/m, 2148 Ns/m). Checked: the printed matrix to half a unit of its digit,
+/// the reduced K γ and c δ, and the undamped frequencies of both kinematics against the closed
+/// form of det(K − ω² M) = 0 for two coordinates (1e-9: a quadratic's roots in doubles), with
+/// K = [Kγ, −Kγ; −Kγ, Kγ + P] (Eq. 26.60); with the slipped values the body mode within 3 %
+/// of Example 26.3's 1.421 Hz, the wheel hop well below its 11.28 Hz (M22 = 33.33 kg, not 25).
+#[test]
+fn example_26_6_natural_frequencies() {
+    let closed_form = |m: &Model, k_gamma: f64| {
+        let mass = &m.system.mass;
+        let (m11, m12, m22) = (mass[(0, 0)], mass[(0, 1)], mass[(1, 1)]);
+        let (k11, k12, k22) = (k_gamma, -k_gamma, k_gamma + 100e3);
+        let a = m11 * m22 - m12 * m12;
+        let b = -(k11 * m22 + k22 * m11 - 2.0 * k12 * m12);
+        let c = k11 * k22 - k12 * k12;
+        let root = (b * b - 4.0 * a * c).sqrt();
+        [(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)].map(|w2| w2.sqrt() / (2.0 * PI))
+    };
+    for (gamma, delta, slipped) in [(0.0533, 0.120, false), (0.0364, 0.111, true)] {
+        let m = trailing_arm(gamma, delta);
+        let mass = &m.system.mass;
+        printed(mass[(0, 0)], 258.33, 0.01, "M11 [kg]");
+        printed(-mass[(0, 1)], 8.33, 0.01, "-M12 [kg]");
+        printed(mass[(1, 1)], 33.33, 0.01, "M22 [kg]");
+        let k_gamma = m.system.stiffness[(0, 0)];
+        assert!(
+            (k_gamma - 700e3 * gamma).abs() < 1e-9 * k_gamma,
+            "K gamma {k_gamma}"
+        );
+        let c_delta = m.system.damping[(0, 0)];
+        assert!(
+            (c_delta - 19350.0 * delta).abs() < 1e-9 * c_delta,
+            "c delta {c_delta}"
+        );
+        let f = undamped_hz(&m);
+        let expected = closed_form(&m, k_gamma);
+        for (got, want) in f.iter().zip(expected) {
+            assert!((got - want).abs() < 1e-9 * want, "{got} vs {want} Hz");
+        }
+        if slipped {
+            assert!((k_gamma / 25e3 - 1.0).abs() < 0.02 && (c_delta / 2150.0 - 1.0).abs() < 0.02);
+            // The body mode stays near Example 26.3's 1.421 Hz (M11 is 3 % above m_s); the
+            // wheel hop falls from 11.28 Hz to sqrt(M22 / m_u) less: the arm's inertia.
+            assert!((f[0] / 1.421 - 1.0).abs() < 0.03, "{} Hz", f[0]);
+            assert!(
+                f[1] < 11.28 * (25.0 / 33.33f64).sqrt() * 1.05,
+                "{} Hz",
+                f[1]
+            );
+        }
+    }
+}

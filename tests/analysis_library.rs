@@ -6,7 +6,9 @@ use std::f64::consts::PI;
 
 use ride_comfort::analysis::modes::poles;
 use ride_comfort::analysis::response::{harmonic, wheelbase};
-use ride_comfort::analysis::sweep::{optimum_scale, with_damping_scale};
+use ride_comfort::analysis::sweep::{
+    damping_sweep, log_space, optimum_scale, with_damping_scale, SweepPoint,
+};
 use ride_comfort::analysis::{model_ids, rms, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE};
 use ride_comfort::linear::OutputRow;
 use ride_comfort::road::{ClassLevel, RoadClass, SpatialBand};
@@ -214,7 +216,8 @@ fn integration_accuracy() {
 }
 
 /// Scaling the dampers to the optimum gives the FMU's own c/c_opt = 1 (Eqs. 26.12, 26.29,
-/// 26.121), and the optimum sits between the comfort and road-holding minima (Remark 26.5).
+/// 26.121); where it lies against the comfort and road-holding minima (Remark 26.5) is
+/// comfort_minimum_lies_below_the_optimum_damping.
 #[test]
 fn optimum_damping_scale() {
     for id in [
@@ -237,4 +240,65 @@ fn optimum_damping_scale() {
     assert!(with_damping_scale(&model("QuarterCar2DOF", &[]), -1.0)
         .unwrap_err()
         .contains("damping_coefficient"));
+}
+
+/// The damping scales of the least comfort and the least (first) road-holding r.m.s. over a
+/// log sweep of 121 points, x0.05..x20.
+fn minimising_scales(m: &Model, road: &RoadCase) -> (f64, f64) {
+    let scales = log_space(0.05, 20.0, 121);
+    let tol = RELATIVE_TOLERANCE;
+    let points = damping_sweep(m, road, &scales, &Hooks::default(), tol, &mut |_, _| {}).unwrap();
+    let least = |key: &dyn Fn(&SweepPoint) -> f64| {
+        let best = points
+            .iter()
+            .min_by(|a, b| key(a).total_cmp(&key(b)))
+            .unwrap();
+        assert!(
+            best.x > scales[0] && best.x < scales[120],
+            "minimum at the sweep's end"
+        );
+        best.x
+    };
+    (least(&|p| p.comfort_rms), least(&|p| p.road_holding_rms[0]))
+}
+
+/// Remark 26.5, first half: the comfort optimum (least r.m.s. of the comfort output) needs
+/// less damping than the optimum of Eq. 26.29 (Eq. 26.121 for roll), asserted for every model
+/// that has one (class C, 20 m/s; minima on a sweep of 121 log-spaced scales, 5 % apart, so
+/// "less" is by a step at least). For the two-mass quarter cars the comfort minimum also lies
+/// below the road-holding one (Fig. 26.17). The second half, "road holding wants more damping
+/// than the optimum", does not hold on this road: QuarterCar2DOF's tire-load minimum is at
+/// x0.74 of its optimum, so it is not asserted. The one-mass QuarterCar1DOF's tire load is
+/// m_s times its body acceleration: one minimum. The models without an optimum are the half
+/// cars, QuarterCarTire and QuarterCarAbsorber (the chapter defines Eq. 26.29 for the quarter car).
+#[test]
+fn comfort_minimum_lies_below_the_optimum_damping() {
+    let mut without = Vec::new();
+    for id in model_ids() {
+        let m = model(id, &[]);
+        let Some(optimum) = optimum_scale(&m) else {
+            without.push(id);
+            continue;
+        };
+        let (comfort, holding) = minimising_scales(&m, &road_c(&m, 20.0));
+        println!(
+            "{id}: comfort minimum x{comfort:.3}, optimum x{optimum:.3}, road holding minimum x{holding:.3}"
+        );
+        assert!(comfort < optimum, "{id}: {comfort} {optimum}");
+        match id {
+            "QuarterCar2DOF" | "QuarterCar3DOF" => assert!(comfort < holding, "{id}"),
+            "QuarterCar1DOF" => assert_eq!(comfort, holding),
+            _ => {}
+        }
+    }
+    without.sort();
+    assert_eq!(
+        without,
+        [
+            "HalfCarPitch2DOF",
+            "HalfCarPitch4DOF",
+            "QuarterCarAbsorber",
+            "QuarterCarTire"
+        ]
+    );
 }

@@ -579,13 +579,21 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
                 .legend(dot(color));
         }
     }
-    if let Some(opt) = &sweep.optimum {
-        chart
+    match &sweep.optimum {
+        Some(opt) => chart
             .draw_series(std::iter::once(Circle::new(xy(opt), 8, RED.filled())))
             .map_err(err)?
-            .label(format!("optimum damping (x{:.3}, Eq. 26.29)", opt.x))
-            .legend(dot(RED));
-    }
+            .label(format!(
+                "optimum damping (x{:.3}, {})",
+                opt.x, sweep.optimum_basis
+            ))
+            .legend(dot(RED)),
+        None => chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(err)?
+            .label(format!("optimum damping: {}", sweep.optimum_basis))
+            .legend(dot(RED)),
+    };
     legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
     area.present().map_err(err)
 }

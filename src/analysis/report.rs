@@ -10,7 +10,8 @@ use super::model::{Calculated, Model};
 use super::modes::{poles, undamped_modes, Mode, Pole};
 use super::spectral::{rms, Hooks, RoadCase};
 use super::sweep::{
-    damper_parameters, damping_sweep, optimum_scale, speed_sweep, Progress, SweepPoint,
+    damper_parameters, damping_sweep, optimum_basis, optimum_scale, speed_sweep, Progress,
+    SweepPoint,
 };
 
 pub const SCHEMA: &str = "ride-comfort-analysis/1";
@@ -70,6 +71,8 @@ pub struct DampingSweep {
     pub points: Vec<SweepPoint>,
     /// The point at the optimum damping (Eq. 26.29 or 26.121), if the model defines one.
     pub optimum: Option<SweepPoint>,
+    /// Which equation `optimum` is by, or why there is none (`sweep::optimum_basis`).
+    pub optimum_basis: &'static str,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -242,6 +245,7 @@ pub fn analyze(
             parameters: damper_parameters(model),
             points,
             optimum,
+            optimum_basis: optimum_basis(model),
         });
     }
     Ok(report)

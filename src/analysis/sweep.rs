@@ -106,6 +106,24 @@ pub fn optimum_scale(model: &Model) -> Option<f64> {
         .filter(|s| *s > 0.0 && s.is_finite())
 }
 
+/// What the chapter defines the optimum damping by, for `optimum_scale`'s model: Eq. 26.29
+/// for the quarter cars, Eq. 26.121 for the roll models; for the others it defines none (and
+/// no comfort/road-holding compromise either: Remark 26.5 only says comfort wants less damping
+/// and road holding more), so none is marked.
+pub fn optimum_basis(model: &Model) -> &'static str {
+    if optimum_scale(model).is_none() {
+        NO_OPTIMUM
+    } else if model.calculated("roll_damping_to_optimum_ratio").is_some() {
+        "Eq. 26.121 (roll)"
+    } else {
+        "Eq. 26.29 (quarter car)"
+    }
+}
+
+/// `optimum_basis` of a model without an optimum.
+pub const NO_OPTIMUM: &str =
+    "none: Eq. 26.29 applies only to the quarter car (Eq. 26.121 to the roll models)";
+
 /// The trade-off of Fig. 26.17: comfort versus road-holding r.m.s. for each damping scale.
 pub fn damping_sweep(
     model: &Model,
