@@ -217,7 +217,67 @@ fn plots() {
             assert!(drawn > 7000, "{id} {name}: {drawn} drawn pixels");
             std::fs::remove_file(&file).unwrap();
         }
+        axes_as_drawn(id, &path.join(ride_comfort::analysis::plot::AXES_FILE));
     }
+}
+
+/// The sidecar's axes (written by the code that draws them): log-log frequency responses and
+/// PSDs as in the chapter's Figs. 26.9, 26.15 and 26.10, each title with its unit; linear
+/// r.m.s. against speed (Fig. 26.16b) and trade-off (Fig. 26.17).
+fn axes_as_drawn(id: &str, sidecar: &std::path::Path) {
+    let text = std::fs::read_to_string(sidecar).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let files: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut expected = ride_comfort::analysis::plot::FILES.to_vec();
+    expected.sort();
+    assert_eq!(files, expected, "{id}");
+    let panels = |file: &str| v[file].as_array().unwrap().clone();
+    let axis = |p: &serde_json::Value, a: &str| {
+        (
+            p[a]["title"].as_str().unwrap().to_string(),
+            p[a]["scale"].as_str().unwrap().to_string(),
+        )
+    };
+    let response = panels("frequency_response.png");
+    assert!(response.len() >= 3, "{id}: {} panels", response.len());
+    for p in response.iter().chain(&panels("response_psd.png")) {
+        assert_eq!(
+            axis(p, "x"),
+            ("frequency f [Hz]".into(), "log".into()),
+            "{id}"
+        );
+        let (title, scale) = axis(p, "y");
+        assert_eq!(scale, "log", "{id}: {title}");
+        assert!(
+            title.contains('[') && title.ends_with(']'),
+            "{id}: no unit in '{title}'"
+        );
+    }
+    let compliance = axis(&response[0], "y").0;
+    let psd = axis(&panels("response_psd.png")[0], "y").0;
+    if id == "QuarterCar2DOF" {
+        assert_eq!(compliance, "|H| [m/m]");
+        assert_eq!(psd, "S [(m/s2)^2/Hz]");
+    }
+    if id == "Roll3DOF" {
+        assert_eq!(compliance, "|H| [rad/rad]");
+    }
+    let speed = &panels("rms_vs_speed.png")[0];
+    assert_eq!(axis(speed, "x"), ("speed V [m/s]".into(), "linear".into()));
+    assert_eq!(axis(speed, "y").1, "linear");
+    let tradeoff = &panels("tradeoff.png")[0];
+    assert!(axis(tradeoff, "x").0.contains("r.m.s. / sqrt(cV)"), "{id}");
+    assert_eq!(
+        (axis(tradeoff, "x").1, axis(tradeoff, "y").1),
+        ("linear".into(), "linear".into())
+    );
+    let modes = panels("mode_shapes.png");
+    assert_eq!(axis(&modes[0], "x").1, "category");
+    assert_eq!(
+        modes.len(),
+        if id.starts_with("HalfCar") { 2 } else { 1 },
+        "{id}"
+    );
 }
 
 #[test]

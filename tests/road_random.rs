@@ -73,11 +73,24 @@ fn welch(tracks: &[Vec<f64>; 2], acc: &mut [(f64, f64, f64)], interval: f64) -> 
 
 /// Welch spectra of two 20 km roads (seeds 11 and 12), averaged.
 fn estimate() -> (Vec<(f64, f64, f64)>, usize) {
+    estimate_of(spec(0).spectrum, &[11, 12], 20_000.0)
+}
+
+/// Welch spectra of roads of `spectrum`, one of `length` per seed, averaged.
+fn estimate_of(
+    spectrum: RoadSpectrum,
+    seeds: &[u64],
+    length: f64,
+) -> (Vec<(f64, f64, f64)>, usize) {
     let mut acc = vec![(0.0, 0.0, 0.0); WELCH / 2];
     let mut count = 0;
-    for seed in [11, 12] {
-        let mut road = RandomRoad::new(spec(seed)).unwrap();
-        count += welch(&sample(&mut road, 20_000.0), &mut acc, DX);
+    for &seed in seeds {
+        let mut road = RandomRoad::new(RandomRoadSpec {
+            spectrum,
+            ..spec(seed)
+        })
+        .unwrap();
+        count += welch(&sample(&mut road, length), &mut acc, DX);
     }
     for a in acc.iter_mut() {
         a.0 /= count as f64;
@@ -342,4 +355,55 @@ fn memory_is_bounded_and_small() {
     assert_eq!(most, 10 * 4 * segment);
     assert!(peak > 10 * 2 * segment && peak <= most, "{peak} bytes");
     eprintln!("road samples in memory: at most {most} bytes, {peak} used");
+}
+
+/// Welch's PSD and coherence for the other forms of Eq. 26.2: a single slope n = 2.5 and the
+/// two-slope road (exponent 2 below 1/6 cycles/m, 1.37 above; the old ISO proposal). One
+/// 16 km road of two seeds each (about 10 s for both). Same budget as
+/// spectrum_and_coherence_match_the_model, with the Hann bias scaled to the local exponent w
+/// (the window's bias on c n^-w grows as w(w + 1), 3 % at w = 2); the coherence against the
+/// isotropic model with the local exponent (the two-slope branch of `coherence::isotropic`).
+#[test]
+fn other_exponents_and_the_two_slope_form_by_welch() {
+    for spectrum in [
+        RoadSpectrum::single(3e-6, 2.5),
+        RoadSpectrum::two_slope(1e-6, 2.0, 1.0 / 6.0, 1.37),
+    ] {
+        let (acc, count) = estimate_of(spectrum, &[31, 32], 8_000.0);
+        let df = 1.0 / (WELCH as f64 * DX);
+        let local = |n: f64| {
+            if n <= spectrum.break_frequency {
+                spectrum.exponent
+            } else {
+                spectrum.high_exponent
+            }
+        };
+        for (a, b) in bands() {
+            let bins = (b - a) as f64;
+            let w = local(a as f64 * df);
+            let sigma = (2.0 / (0.95 * count as f64 * bins)).sqrt();
+            let tolerance = 4.0 * sigma + 0.03 * w * (w + 1.0) / 6.0;
+            let (mut got, mut want, mut cross, mut model) = (0.0, 0.0, 0.0, 0.0);
+            for (k, e) in acc.iter().enumerate().take(b).skip(a) {
+                let n = k as f64 * df;
+                got += 0.5 * (e.0 + e.1);
+                want += spectrum.spatial_psd(n);
+                cross += e.2 / (e.0 * e.1).sqrt();
+                model += coherence::isotropic(local(n), n, 1.5);
+            }
+            let ratio = got / want;
+            assert!(
+                (ratio - 1.0).abs() < tolerance,
+                "{spectrum:?}: PSD at {:.3} cycles/m: estimate/Eq. 26.2 = {ratio:.4}, tolerance {tolerance:.4}",
+                a as f64 * df
+            );
+            let (cross, model) = (cross / bins, model / bins);
+            let tol = 4.0 * (1.0 - model * model) * sigma + 0.02;
+            assert!(
+                (cross - model).abs() < tol,
+                "{spectrum:?}: coherence at {:.3} cycles/m: {cross:.4} against {model:.4} (tol {tol:.4})",
+                a as f64 * df
+            );
+        }
+    }
 }

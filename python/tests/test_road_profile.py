@@ -374,3 +374,38 @@ def test_iri_is_part_of_the_fmu_state():
         again.append(s.get("road.front.left.iri", "road.front.right.iri"))
     assert np.array_equal(np.array(first), np.array(again))
     assert first[-1][0] > 0.0 and first[-1][0] != first[-1][1]
+
+
+def test_harmonic_profile_closed_form():
+    """profile.kind 4: h = A sin(2 pi x / lambda) on both tracks, x the axle's distance, away
+    from every default (A = 0.02 m, lambda = 7.3 m, start 1.234 m, wheelbase 2.3 m, a speed of
+    17 m/s growing at 2 m/s^2): x = x0 + 17 t + t^2 (exact, round-off 1e-11 m over the run),
+    h_dot = A (2 pi / lambda) cos(2 pi x / lambda) dx/dt; the rear axle at x - l; left = right,
+    so the transverse slope is 0. Bounds: round-off, 1e-12 m on h (|h'| 1e-11 m), 1e-10 m/s on
+    h_dot."""
+    amplitude, wavelength, x0, l, v, acc = 0.02, 7.3, 1.234, 2.3, 17.0, 2.0
+    s = road({"vehicle.speed": v, "wheelbase": l, "start_distance": x0,
+              "harmonic.amplitude": amplitude, "harmonic.wavelength": wavelength},
+             integers={"profile.kind": KIND["harmonic"]})
+    s.fmu.setRealInputDerivatives([s.vr["vehicle.speed"]], [1], [acc])
+    names = ["road.front.left.h", "road.front.right.h", "road.front.left.h_dot",
+             "road.front.right.h_dot", "road.rear.left.h", "road.rear.right.h_dot",
+             "road.front.alpha", "road.h", "travelled_distance"]
+    dt = 1e-3
+    data = drive(s, names, dt, 1500)
+    s.close()
+    t = np.arange(1501) * dt
+    x = x0 + v * t + acc * t * t / 2
+    k = 2 * np.pi / wavelength
+    speed = v + acc * t
+    assert np.max(np.abs(data[:, 8] - x)) < 1e-11
+    h, h_dot = amplitude * np.sin(k * x), amplitude * k * np.cos(k * x) * speed
+    assert np.max(np.abs(data[:, 0] - h)) < 1e-12
+    assert np.array_equal(data[:, 0], data[:, 1]) and np.array_equal(data[:, 2], data[:, 3])
+    assert np.max(np.abs(data[:, 2] - h_dot)) < 1e-10
+    assert np.max(np.abs(data[:, 4] - amplitude * np.sin(k * (x - l)))) < 1e-12
+    assert np.max(np.abs(data[:, 5] - amplitude * k * np.cos(k * (x - l)) * speed)) < 1e-10
+    assert np.all(data[:, 6] == 0.0)
+    assert np.array_equal(data[:, 7], data[:, 0])
+    # the run covers several wavelengths at either sign of the slope
+    assert np.ptp(data[:, 0]) > 1.99 * amplitude

@@ -66,6 +66,36 @@ type BackendCoord = (i32, i32);
 /// A chart drawn on an area of a bitmap (`'b` the bitmap's lifetime).
 type Chart<'a, 'b, X, Y> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<X, Y>>;
 
+/// One axis of a drawn panel: its title (with the unit) and its scale ("log", "linear" or
+/// "category"), as drawn: `mesh` takes the titles from here.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Axis {
+    pub title: String,
+    pub scale: &'static str,
+}
+
+/// One panel of a plot: caption and axes (written beside the PNGs to `AXES_FILE`).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Panel {
+    pub caption: String,
+    pub x: Axis,
+    pub y: Axis,
+}
+
+impl Panel {
+    fn new(caption: &str, x: (&str, &'static str), y: (&str, &'static str)) -> Panel {
+        let axis = |(title, scale): (&str, &'static str)| Axis {
+            title: title.to_string(),
+            scale,
+        };
+        Panel {
+            caption: caption.to_string(),
+            x: axis(x),
+            y: axis(y),
+        }
+    }
+}
+
 /// A chart's caption (text, font size) and the sizes of its x and y label areas.
 struct Frame<'s> {
     caption: &'s str,
@@ -168,7 +198,8 @@ fn log_panel(
     caption: &str,
     y_label: &str,
     series: &[(String, Vec<(f64, f64)>)],
-) -> Result<(), String> {
+) -> Result<Panel, String> {
+    let panel = Panel::new(caption, ("frequency f [Hz]", "log"), (y_label, "log"));
     let x = log_range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
     let y = log_range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
     let frame = Frame {
@@ -178,7 +209,7 @@ fn log_panel(
         label_areas: (40, 70),
     };
     let mut chart = chart(area, frame, x.log_scale(), y.log_scale())?;
-    mesh(&mut chart, "frequency f [Hz]", y_label)
+    mesh(&mut chart, &panel.x.title, &panel.y.title)
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
         .map_err(err)?;
@@ -193,7 +224,8 @@ fn log_panel(
             .label(name.as_str())
             .legend(swatch(color));
     }
-    legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)
+    legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
+    Ok(panel)
 }
 
 fn new_area(path: &Path) -> Result<Area<'_>, String> {
@@ -230,7 +262,12 @@ fn input_unit(model: &Model) -> &'static str {
 
 /// Frequency responses: displacement (compliance), acceleration (inertance), suspension travel
 /// and road-holding output per unit road input, log-log (Figs. 26.9, 26.15).
-pub fn frequency_response(model: &Model, road: &RoadCase, path: &Path) -> Result<(), String> {
+pub fn frequency_response(
+    model: &Model,
+    road: &RoadCase,
+    path: &Path,
+) -> Result<Vec<Panel>, String> {
+    let mut drawn = Vec::new();
     let area = new_area(path)?;
     let panels = area.split_evenly((2, 2));
     let unit_in = input_unit(model);
@@ -264,9 +301,11 @@ pub fn frequency_response(model: &Model, road: &RoadCase, path: &Path) -> Result
         let unit = model.output(names[0]).map_or("", |o| o.unit);
         let series = responses(model, road, &names, 100.0)?;
         let caption = format!("{} {title}", model.id);
-        log_panel(panel, &caption, &format!("|H| [{unit}/{unit_in}]"), &series)?;
+        let y = format!("|H| [{unit}/{unit_in}]");
+        drawn.push(log_panel(panel, &caption, &y, &series)?);
     }
-    area.present().map_err(err)
+    area.present().map_err(err)?;
+    Ok(drawn)
 }
 
 /// PSD of the comfort output on the road (Eq. 26.5), per Hz, over the band at this speed.
@@ -275,7 +314,7 @@ pub fn response_psd_plot(
     road: &RoadCase,
     hooks: &Hooks,
     path: &Path,
-) -> Result<(), String> {
+) -> Result<Vec<Panel>, String> {
     let area = new_area(path)?;
     let k = model
         .output_index(model.comfort_output())
@@ -303,12 +342,14 @@ pub fn response_psd_plot(
         let name = super::iso::weighting_name(w);
         series.push((format!("|{name}|^2 S (ISO 2631-1)"), weighted));
     }
-    log_panel(&area, &caption, &format!("S [({unit})^2/Hz]"), &series)?;
-    area.present().map_err(err)
+    let panel = log_panel(&area, &caption, &format!("S [({unit})^2/Hz]"), &series)?;
+    area.present().map_err(err)?;
+    Ok(vec![panel])
 }
 
 /// Mode shapes: each undamped mode's components over the coordinates (largest = 1).
-pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
+pub fn mode_shapes(report: &Report, path: &Path) -> Result<Vec<Panel>, String> {
+    let mut drawn = Vec::new();
     let root = new_area(path)?;
     let beam = beam_geometry(report);
     let (area, beam_area) = match beam {
@@ -319,7 +360,7 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
         None => (root.clone(), None),
     };
     if let (Some(geometry), Some(beam_area)) = (beam, beam_area) {
-        beam_modes(report, geometry, &beam_area)?;
+        drawn.push(beam_modes(report, geometry, &beam_area)?);
     }
     let n = report.coordinates.len();
     let caption = format!("{}: undamped mode shapes", report.model);
@@ -331,22 +372,23 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
     };
     let mut chart = chart(&area, frame, -0.5..(n as f64 - 0.5), -1.1..1.1)?;
     let names = report.coordinates.clone();
-    mesh(
-        &mut chart,
-        "coordinate",
-        "mode shape component [1] (largest = 1)",
-    )
-    .x_labels(n)
-    .x_label_formatter(&|x| {
-        let i = x.round();
-        if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
-            names[i as usize].clone()
-        } else {
-            String::new()
-        }
-    })
-    .draw()
-    .map_err(err)?;
+    let panel = Panel::new(
+        &caption,
+        ("coordinate", "category"),
+        ("mode shape component [1] (largest = 1)", "linear"),
+    );
+    mesh(&mut chart, &panel.x.title, &panel.y.title)
+        .x_labels(n)
+        .x_label_formatter(&|x| {
+            let i = x.round();
+            if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
+                names[i as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .draw()
+        .map_err(err)?;
     for (m, mode) in report.modes.iter().enumerate() {
         let color = Palette99::pick(m).to_rgba();
         let points: Vec<(f64, f64)> = mode
@@ -369,7 +411,9 @@ pub fn mode_shapes(report: &Report, path: &Path) -> Result<(), String> {
             .map_err(err)?;
     }
     legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
-    root.present().map_err(err)
+    root.present().map_err(err)?;
+    drawn.insert(0, panel);
+    Ok(drawn)
 }
 
 /// (index of body.z, index of body.pitch, a, b) for the half cars.
@@ -396,7 +440,7 @@ fn beam_modes(
     report: &Report,
     (z, p, a, b): (usize, usize, f64, f64),
     area: &Area,
-) -> Result<(), String> {
+) -> Result<Panel, String> {
     // The wheelbase and a metre either side, widened to show nodes within 8 m of the CG.
     let nodes = report
         .modes
@@ -407,20 +451,21 @@ fn beam_modes(
     let (x0, x1) = nodes.fold((-b - 1.0, a + 1.0), |(lo, hi), x| {
         (lo.min(x - 0.5), hi.max(x + 0.5))
     });
+    let panel = Panel::new(
+        "body line Z_s - x theta (x forward of the CG)",
+        ("x [m] (front axle at +a, rear at -b)", "linear"),
+        ("displacement [1] (largest on the body = 1)", "linear"),
+    );
     let frame = Frame {
-        caption: "body line Z_s - x theta (x forward of the CG)",
+        caption: &panel.caption,
         size: 18,
         margin: 15,
         label_areas: (60, 50),
     };
     let mut chart = chart(area, frame, x0..x1, -1.1..1.1)?;
-    mesh(
-        &mut chart,
-        "x [m] (front axle at +a, rear at -b)",
-        "displacement [1] (largest on the body = 1)",
-    )
-    .draw()
-    .map_err(err)?;
+    mesh(&mut chart, &panel.x.title, &panel.y.title)
+        .draw()
+        .map_err(err)?;
     for x in [a, -b] {
         chart
             .draw_series(LineSeries::new([(x, -1.1), (x, 1.1)], BLACK.mix(0.4)))
@@ -445,12 +490,13 @@ fn beam_modes(
             .label(format!("mode {}{node}", m + 1))
             .legend(swatch(color));
     }
-    legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)
+    legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
+    Ok(panel)
 }
 
 /// a_rms versus speed (Fig. 26.16b), with the √V law through the middle point, and the ISO
 /// 2631-1 weighted a_w when the sweep has it.
-pub fn rms_vs_speed(report: &Report, path: &Path) -> Result<(), String> {
+pub fn rms_vs_speed(report: &Report, path: &Path) -> Result<Vec<Panel>, String> {
     let points = report.speed_sweep.as_ref().ok_or("no speed sweep")?;
     let area = new_area(path)?;
     let unit = report.rms_of(report.comfort_output).map_or("", |o| o.unit);
@@ -476,7 +522,12 @@ pub fn rms_vs_speed(report: &Report, path: &Path) -> Result<(), String> {
     };
     let y = lin_range(data.iter().chain(&law).chain(&weighted).map(|p| p.1), true);
     let mut chart = chart(&area, frame, lin_range(data.iter().map(|p| p.0), true), y)?;
-    mesh(&mut chart, "speed V [m/s]", &format!("r.m.s. [{unit}]"))
+    let panel = Panel::new(
+        &caption,
+        ("speed V [m/s]", "linear"),
+        (&format!("r.m.s. [{unit}]"), "linear"),
+    );
+    mesh(&mut chart, &panel.x.title, &panel.y.title)
         .draw()
         .map_err(err)?;
     chart
@@ -500,11 +551,12 @@ pub fn rms_vs_speed(report: &Report, path: &Path) -> Result<(), String> {
             .legend(swatch(GREEN.to_rgba()));
     }
     legend(&mut chart, 14, SeriesLabelPosition::UpperLeft)?;
-    area.present().map_err(err)
+    area.present().map_err(err)?;
+    Ok(vec![panel])
 }
 
 /// Comfort versus road holding while the damping varies (Fig. 26.17), both divided by √(cV).
-pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
+pub fn tradeoff(report: &Report, path: &Path) -> Result<Vec<Panel>, String> {
     let sweep = report.damping_sweep.as_ref().ok_or("no damping sweep")?;
     let area = new_area(path)?;
     let norm = (report.road.coefficient * report.road.speed).sqrt();
@@ -542,7 +594,10 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
     )?;
     let x_desc = format!("{holding} r.m.s. / sqrt(cV) [{unit_x}], c in m^2/(cycles/m), V in m/s");
     let y_desc = format!("{} r.m.s. / sqrt(cV) [{unit_y}]", report.comfort_output);
-    mesh(&mut chart, &x_desc, &y_desc).draw().map_err(err)?;
+    let panel = Panel::new(&caption, (&x_desc, "linear"), (&y_desc, "linear"));
+    mesh(&mut chart, &panel.x.title, &panel.y.title)
+        .draw()
+        .map_err(err)?;
     chart
         .draw_series(LineSeries::new(data.clone(), BLUE.stroke_width(2)))
         .map_err(err)?
@@ -595,8 +650,13 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<(), String> {
             .legend(dot(RED)),
     };
     legend(&mut chart, 14, SeriesLabelPosition::MiddleRight)?;
-    area.present().map_err(err)
+    area.present().map_err(err)?;
+    Ok(vec![panel])
 }
+
+/// The sidecar `write_all` writes beside the PNGs: {file name: [panel]} as JSON, the captions,
+/// axis titles (with units) and scales of every panel as drawn.
+pub const AXES_FILE: &str = "plots.json";
 
 /// The file names `write_all` writes.
 pub const FILES: [&str; 5] = [
@@ -617,10 +677,19 @@ pub fn write_all(
 ) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let path = |name: &str| dir.join(name);
-    frequency_response(model, road, &path(FILES[0]))?;
-    response_psd_plot(model, road, hooks, &path(FILES[1]))?;
-    mode_shapes(report, &path(FILES[2]))?;
-    rms_vs_speed(report, &path(FILES[3]))?;
-    tradeoff(report, &path(FILES[4]))?;
-    Ok(FILES.iter().map(|f| path(f)).collect())
+    let panels = [
+        frequency_response(model, road, &path(FILES[0]))?,
+        response_psd_plot(model, road, hooks, &path(FILES[1]))?,
+        mode_shapes(report, &path(FILES[2]))?,
+        rms_vs_speed(report, &path(FILES[3]))?,
+        tradeoff(report, &path(FILES[4]))?,
+    ];
+    let axes: std::collections::BTreeMap<&str, Vec<Panel>> =
+        FILES.into_iter().zip(panels).collect();
+    let json = serde_json::to_string_pretty(&axes).map_err(|e| e.to_string())?;
+    let sidecar = path(AXES_FILE);
+    std::fs::write(&sidecar, json).map_err(|e| format!("{}: {e}", sidecar.display()))?;
+    let mut written: Vec<PathBuf> = FILES.iter().map(|f| path(f)).collect();
+    written.push(sidecar);
+    Ok(written)
 }
