@@ -217,7 +217,67 @@ fn plots() {
             assert!(drawn > 7000, "{id} {name}: {drawn} drawn pixels");
             std::fs::remove_file(&file).unwrap();
         }
+        axes_as_drawn(id, &path.join(ride_comfort::analysis::plot::AXES_FILE));
     }
+}
+
+/// The sidecar's axes (written by the code that draws them): log-log frequency responses and
+/// PSDs as in the chapter's Figs. 26.9, 26.15 and 26.10, each title with its unit; linear
+/// r.m.s. against speed (Fig. 26.16b) and trade-off (Fig. 26.17).
+fn axes_as_drawn(id: &str, sidecar: &std::path::Path) {
+    let text = std::fs::read_to_string(sidecar).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let files: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut expected = ride_comfort::analysis::plot::FILES.to_vec();
+    expected.sort();
+    assert_eq!(files, expected, "{id}");
+    let panels = |file: &str| v[file].as_array().unwrap().clone();
+    let axis = |p: &serde_json::Value, a: &str| {
+        (
+            p[a]["title"].as_str().unwrap().to_string(),
+            p[a]["scale"].as_str().unwrap().to_string(),
+        )
+    };
+    let response = panels("frequency_response.png");
+    assert!(response.len() >= 3, "{id}: {} panels", response.len());
+    for p in response.iter().chain(&panels("response_psd.png")) {
+        assert_eq!(
+            axis(p, "x"),
+            ("frequency f [Hz]".into(), "log".into()),
+            "{id}"
+        );
+        let (title, scale) = axis(p, "y");
+        assert_eq!(scale, "log", "{id}: {title}");
+        assert!(
+            title.contains('[') && title.ends_with(']'),
+            "{id}: no unit in '{title}'"
+        );
+    }
+    let compliance = axis(&response[0], "y").0;
+    let psd = axis(&panels("response_psd.png")[0], "y").0;
+    if id == "QuarterCar2DOF" {
+        assert_eq!(compliance, "|H| [m/m]");
+        assert_eq!(psd, "S [(m/s2)^2/Hz]");
+    }
+    if id == "Roll3DOF" {
+        assert_eq!(compliance, "|H| [rad/rad]");
+    }
+    let speed = &panels("rms_vs_speed.png")[0];
+    assert_eq!(axis(speed, "x"), ("speed V [m/s]".into(), "linear".into()));
+    assert_eq!(axis(speed, "y").1, "linear");
+    let tradeoff = &panels("tradeoff.png")[0];
+    assert!(axis(tradeoff, "x").0.contains("r.m.s. / sqrt(cV)"), "{id}");
+    assert_eq!(
+        (axis(tradeoff, "x").1, axis(tradeoff, "y").1),
+        ("linear".into(), "linear".into())
+    );
+    let modes = panels("mode_shapes.png");
+    assert_eq!(axis(&modes[0], "x").1, "category");
+    assert_eq!(
+        modes.len(),
+        if id.starts_with("HalfCar") { 2 } else { 1 },
+        "{id}"
+    );
 }
 
 #[test]
@@ -272,4 +332,82 @@ fn refusals_name_the_parameter() {
     let o = run(&["analyze", "QuarterCar2DOF", "--set", "sprung_mass=0"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("sprung_mass"), "{}", stderr(&o));
+}
+
+/// The damping sweep's optimum marker (Eq. 26.29, Eq. 26.121 for roll) is the library's:
+/// `damping_sweep.optimum.x` equals `sweep::optimum_scale` to a few ulp (serde_json writes
+/// the shortest round-trip decimal, but its default parser may miss the nearest double by an
+/// ulp), and for the quarter cars its figures equal the library's sweep point at
+/// that scale on the CLI's road (read back from the JSON; no coherence or weighting hook on a
+/// single wheel) to 1e-12. Models without an optimum say so in `optimum_basis`.
+#[test]
+fn damping_sweep_optimum_is_the_library_optimum() {
+    use ride_comfort::analysis::response::wheelbase;
+    use ride_comfort::analysis::sweep::{damping_sweep, optimum_basis, optimum_scale, NO_OPTIMUM};
+    use ride_comfort::analysis::{Hooks, Model, RoadCase, RELATIVE_TOLERANCE};
+    use ride_comfort::road::{RoadSpectrum, SpatialBand};
+    for id in ride_comfort::analysis::model_ids() {
+        let v = json(&["analyze", id, "--json", "--sweeps"]);
+        let sweep = &v["damping_sweep"];
+        let m = Model::new(id, &[]).unwrap();
+        assert_eq!(sweep["optimum_basis"], optimum_basis(&m), "{id}");
+        let Some(scale) = optimum_scale(&m) else {
+            assert!(sweep["optimum"].is_null(), "{id}");
+            assert_eq!(sweep["optimum_basis"], NO_OPTIMUM);
+            continue;
+        };
+        let optimum = &sweep["optimum"];
+        let x = optimum["x"].as_f64().unwrap();
+        assert!(
+            (x - scale).abs() <= 4.0 * f64::EPSILON * scale,
+            "{id}: {x} vs {scale}"
+        );
+        let expected = if id.starts_with("Roll") {
+            "Eq. 26.121 (roll)"
+        } else {
+            "Eq. 26.29 (quarter car)"
+        };
+        assert_eq!(sweep["optimum_basis"], expected, "{id}");
+        if !id.starts_with("QuarterCar") {
+            continue;
+        }
+        let road = &v["road"];
+        let band = road["band"].as_array().unwrap();
+        let case = RoadCase {
+            spectrum: RoadSpectrum::single(
+                road["coefficient"].as_f64().unwrap(),
+                road["exponent"].as_f64().unwrap(),
+            ),
+            speed: road["speed"].as_f64().unwrap(),
+            band: SpatialBand {
+                low: band[0].as_f64().unwrap(),
+                high: band[1].as_f64().unwrap(),
+            },
+            wheelbase: wheelbase(&m, 2.66),
+            track: 1.5,
+        };
+        let library = damping_sweep(
+            &m,
+            &case,
+            &[scale],
+            &Hooks::default(),
+            RELATIVE_TOLERANCE,
+            &mut |_, _| {},
+        )
+        .unwrap()
+        .remove(0);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(
+            close(
+                optimum["comfort_rms"].as_f64().unwrap(),
+                library.comfort_rms
+            ),
+            "{id}"
+        );
+        let holding = optimum["road_holding_rms"].as_array().unwrap();
+        assert_eq!(holding.len(), library.road_holding_rms.len());
+        for (got, want) in holding.iter().zip(&library.road_holding_rms) {
+            assert!(close(got.as_f64().unwrap(), *want), "{id}");
+        }
+    }
 }
