@@ -13,6 +13,11 @@
 //! - Hybrid models (`OdeModel::switches` > 0: switching dampers, friction, stops, lift-off) are
 //!   integrated with event location (`crate::integrate::events`); their mode is part of the
 //!   state, so it is saved and restored with it. Smooth models take the plain path unchanged.
+//! - Semi-linear models (the roll models without comfort outputs: [`OdeBinding::semilinear`])
+//!   are stepped by exponential collocation instead (`crate::integrate::exponential`): the
+//!   linear part and the road line exactly, the small remainder to the tolerance, no
+//!   step-size memory. A step it refuses (collocation not converging, too many substeps) is
+//!   integrated by Dormand-Prince as before; the saved state is the same.
 //! - Integration failure (step-size underflow, non-finite derivatives) returns Err, which the
 //!   FMI layer reports as fmi2Discard.
 //! - Road jumps: a master that connects only the road value makes it jump at communication
@@ -33,7 +38,7 @@ use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, Slave, Values};
-use crate::integrate::{integrate_hybrid, Dopri5, Tolerances};
+use crate::integrate::{integrate_hybrid, Dopri5, ExponentialStepper, SemiLinear, Tolerances};
 pub use crate::integrate::{OdeModel, Road};
 
 /// Relative tolerance when the master sets none.
@@ -74,6 +79,11 @@ pub trait OdeBinding: 'static {
     fn road() -> &'static [(u32, u32)];
     /// The model and initial state for the current variable values.
     fn build(values: &Values) -> Result<OdeSetup<Self::Model>, String>;
+    /// The model as a semi-linear system over the same state, when it is one in this
+    /// configuration (then stepped exponentially); None: Dormand-Prince.
+    fn semilinear(_model: &Self::Model) -> Option<&dyn SemiLinear> {
+        None
+    }
 }
 
 type OutputOf<M> = <M as OdeModel>::Output;
@@ -113,6 +123,8 @@ pub struct OdeSlave<B: OdeBinding> {
     outputs: Vec<(u32, OutputOf<B::Model>)>,
     calculated: Vec<(u32, f64)>,
     solver: Dopri5,
+    /// The exponential stepper when the binding gives a semi-linear split.
+    exponential: Option<ExponentialStepper>,
     /// Time since initialization.
     t: f64,
     x: Vec<f64>,
@@ -230,12 +242,20 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
             return Err(format!("the initial state must be {n} finite values"));
         }
         let rtol = tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        let solver = Dopri5::new(Tolerances::scaled(rtol, &setup.model.nominal()));
+        let nominal = setup.model.nominal();
+        let solver = Dopri5::new(Tolerances::scaled(rtol, &nominal));
+        let exponential = match B::semilinear(&setup.model) {
+            Some(split) if split.dimension() == n && setup.model.switches() == 0 => {
+                Some(ExponentialStepper::new(split, rtol, &nominal)?)
+            }
+            _ => None,
+        };
         Ok(OdeSlave {
             model: setup.model,
             outputs: setup.outputs,
             calculated: setup.calculated,
             solver,
+            exponential,
             t: 0.0,
             x_before: setup.x0.clone(),
             x: setup.x0,
@@ -258,6 +278,19 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         let lines = Self::road(inputs);
         let (u0, r) = (lines.value(), lines.slope());
+        if let (Some(stepper), Some(split)) =
+            (self.exponential.as_mut(), B::semilinear(&self.model))
+        {
+            self.x_before.copy_from_slice(&self.x);
+            match stepper.step(split, dt, &mut self.x, u0, r) {
+                Ok(()) => {
+                    self.t += dt;
+                    return Ok(());
+                }
+                // Refused: Dormand-Prince takes the step from the same start.
+                Err(_) => self.x.copy_from_slice(&self.x_before),
+            }
+        }
         let (t0, model) = (self.t, &self.model);
         let mut moved = lines;
         let u = &mut moved.value[..lines.len];

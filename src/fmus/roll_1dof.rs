@@ -6,7 +6,7 @@ use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll1DOF::{vr, Parameters, DESCRIPTION};
-use crate::integrate::Road;
+use crate::integrate::{OdeModel, Road, SemiLinear};
 use crate::models::roll::{Roll1Dof, RollOutput};
 
 pub struct Roll1DofFmu;
@@ -99,6 +99,13 @@ impl OdeBinding for Roll1DofFmu {
 
     fn road() -> &'static [(u32, u32)] {
         &ROAD
+    }
+
+    /// Without comfort outputs (the default) the model alone is the state: exponential
+    /// stepping. With them, Dormand-Prince integrates the model and the statistics together.
+    fn semilinear(model: &Self::Model) -> Option<&dyn SemiLinear> {
+        let alone = model.dimension() == SemiLinear::dimension(&model.model);
+        alone.then_some(&model.model as &dyn SemiLinear)
     }
 
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {

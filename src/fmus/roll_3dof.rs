@@ -11,7 +11,7 @@ use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll3DOF::{vr, Parameters, DESCRIPTION};
-use crate::integrate::Road;
+use crate::integrate::{OdeModel, Road, SemiLinear};
 use crate::models::roll::{Roll3Dof, Roll3DofOutput as O, TireRoll};
 
 /// Road inputs: (slope, slope rate) at the front and rear axle.
@@ -133,6 +133,13 @@ impl OdeBinding for Roll3DofReducedFmu {
 
     fn road() -> &'static [(u32, u32)] {
         &ROAD
+    }
+
+    /// Without comfort outputs (the default) the model alone is the state: exponential
+    /// stepping. With them, Dormand-Prince integrates the model and the statistics together.
+    fn semilinear(model: &Self::Model) -> Option<&dyn SemiLinear> {
+        let alone = model.dimension() == SemiLinear::dimension(&model.model);
+        alone.then_some(&model.model as &dyn SemiLinear)
     }
 
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {

@@ -7,16 +7,22 @@
 //! ([`DenseOutput`]) so that events can be located inside a step. The integrator keeps its step
 //! size across calls, so cutting an integration into pieces changes the result only within the
 //! tolerance, and every call ends exactly on its end time.
+//!
+//! [`ExponentialStepper`] steps semi-linear models x' = A x + B u + N(x) (the roll models):
+//! the linear part exactly, the small remainder N by exponential Gauss collocation
+//! (`exponential`).
 
 mod control;
 mod dopri5;
 pub mod events;
+pub mod exponential;
 mod model;
 mod tableau;
 
 pub use control::Tolerances;
 pub use dopri5::{DenseOutput, Dopri5, IntegrationError, Stats, Verdict};
 pub use events::{integrate_hybrid, HybridError};
+pub use exponential::{ExponentialError, ExponentialStepper, SemiLinear};
 pub use model::{OdeModel, Road};
 
 #[cfg(test)]

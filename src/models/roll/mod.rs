@@ -4,6 +4,7 @@
 pub mod axle;
 pub mod one_dof;
 pub mod passenger;
+pub mod split;
 pub mod three_dof;
 
 pub use axle::{AxleRoll, TireRoll};

@@ -15,7 +15,7 @@
 
 use super::axle::AxleRoll;
 use super::passenger::Passenger;
-use crate::integrate::{OdeModel, Road};
+use crate::integrate::{OdeModel, Road, SemiLinear};
 use crate::models::checks::{hz, positive};
 
 pub const FRONT: usize = 0;
@@ -142,6 +142,12 @@ impl Roll1Dof {
 
     /// [phi, phi', ..., phi''''] along the trajectory, the road on its lines (alpha'' = 0).
     pub fn jet(&self, x: &[f64], road: &Road) -> [f64; 5] {
+        self.jet_to(x, road, 5)
+    }
+
+    /// The first `len` entries of [`Self::jet`] (the others 0): an output read computes no
+    /// more derivatives than it needs.
+    fn jet_to(&self, x: &[f64], road: &Road, len: usize) -> [f64; 5] {
         let (j, mgh) = (self.roll_inertia, self.overturning_stiffness());
         let (chi, gam) = (self.roll_stiffness(), self.roll_damping());
         let (a, r) = (road.value, road.slope);
@@ -154,18 +160,32 @@ impl Roll1Dof {
             self.axles[REAR].roll_damping(),
         );
         let phi = x[0];
-        let (s, c) = phi.sin_cos();
+        let mut jet = [phi, 0.0, 0.0, 0.0, 0.0];
+        if len <= 1 {
+            return jet;
+        }
         let d1 = (x[1] + g1 * a[0] + g2 * a[1]) / j;
+        jet[1] = d1;
+        if len <= 2 {
+            return jet;
+        }
+        let (s, c) = phi.sin_cos();
         let d2 =
             (-gam * d1 - chi * phi + mgh * s + g1 * r[0] + g2 * r[1] + c1 * a[0] + c2 * a[1]) / j;
         let d3 = (-gam * d2 - chi * d1 + mgh * c * d1 + c1 * r[0] + c2 * r[1]) / j;
         let d4 = (-gam * d3 - chi * d2 + mgh * (c * d2 - s * d1 * d1)) / j;
-        [phi, d1, d2, d3, d4]
+        jet[2..].copy_from_slice(&[d2, d3, d4]);
+        jet
     }
 
     /// k-th derivative (k <= 2) of output `o`.
     fn output_jet(&self, o: RollOutput, k: usize, x: &[f64], road: &Road) -> f64 {
-        let jet = self.jet(x, road);
+        let len = k + match o {
+            RollOutput::Roll => 1,
+            RollOutput::RollRate | RollOutput::SuspensionMoment(_) => 2,
+            _ => 3,
+        };
+        let jet = self.jet_to(x, road, len);
         match o {
             RollOutput::Roll => jet[k],
             RollOutput::RollRate => jet[k + 1],
@@ -197,15 +217,12 @@ impl OdeModel for Roll1Dof {
         vec![0.01, 0.01 * self.roll_inertia]
     }
 
+    /// The linear part and the remainder of `split` (one statement of Eq. 26.119).
     fn derivatives(&self, _t: f64, x: &[f64], road: &Road, dx: &mut [f64]) {
-        let jet = self.jet(x, road);
-        let g = [
-            self.axles[FRONT].roll_damping(),
-            self.axles[REAR].roll_damping(),
-        ];
-        dx[0] = jet[1];
-        // p' = J phi'' - G1 alpha1' - G2 alpha2'
-        dx[1] = self.roll_inertia * jet[2] - g[0] * road.slope[0] - g[1] * road.slope[1];
+        self.linear_derivatives(x, road.value, dx);
+        let mut n = [0.0];
+        self.remainder(x, &mut n);
+        dx[1] += n[0];
     }
 
     fn output(&self, o: RollOutput, _t: f64, x: &[f64], road: &Road) -> f64 {

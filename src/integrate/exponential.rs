@@ -1,0 +1,425 @@
+//! Exponential collocation for semi-linear models x' = A x + B u(t) + N(x) with a road that is
+//! linear over the step, u(t0 + s) = u0 + r s, and a small smooth remainder N (issue 13; the
+//! roll models: N = m_s g h_G (sin phi - phi) of Eq. 26.119, or N = 0 for Eq. 26.128).
+//!
+//! Variation of constants over a substep [0, h]:
+//!
+//!   x(c h) = e^{A c h} x0 + int_0^{ch} e^{A (ch - s)} (B u(s) + N(x(s))) ds.
+//!
+//! The linear part is exact (Van Loan, as `linear::exact_step`): with the Jordan chain
+//! M = [A h, I, 0..; 0, 0, I, ..; ..; 0 .. 0] (blocks of dim x),
+//! exp(M c) = [Phi(c h), P_0(c), .., P_{L-1}(c); ..] with P_k(c) = int_0^c e^{A h (c - tau)}
+//! tau^k / k! d tau, so int_0^{ch} e^{A(ch-s)} B (u0 + r s) ds = h P_0 B u0 + h^2 P_1 B r.
+//! N(x(s)) is replaced by its interpolant through the s = [`NODES`] Gauss-Legendre nodes c_j
+//! (Lagrange basis l_j(tau) = sum_k L_jk tau^k), so the stage values and the end point are
+//!
+//!   X_i = XL(c_i) + sum_j W_ij N(X_j),   W_ij = h sum_k L_jk k! P_k(c_i),
+//!
+//! (the exponential Gauss collocation method, order 2s = 8 at the end point, exact when N = 0),
+//! solved by fixed-point (Picard) iteration from X = XL: the contraction is about
+//! h^2 |dN/dx| / J, tiny at the substep lengths used. The iteration stops when an update moves
+//! no stage by more than [`PICARD_TOLERANCE`] of the error scale atol + rtol |X|; if it does not
+//! within [`MAX_ITERATIONS`] the step is refused (the slave then integrates it with Dopri5).
+//!
+//! Substeps: a communication step dt is cut into m equal substeps of h <= theta / omega, omega
+//! the model's [`SemiLinear::rate_bound`] (largest rate of the motion, 1/s) and
+//! theta = [`THETA`] (rtol / 1e-8)^(1/8): the quadrature error of the remainder goes as
+//! (omega h)^8. A linear model (N = 0) takes one exact step of any length.
+//!
+//! Everything that depends on dt (Phi, the input integrals, the weights W) is computed once per
+//! distinct dt and cached ([`CACHE_SIZE`] step sizes); a step allocates nothing.
+// Stage arithmetic indexes several parallel arrays by component: plain index loops read best.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::DMatrix;
+
+use crate::linear::ExactStepper;
+
+/// Gauss-Legendre nodes per substep.
+pub const NODES: usize = 4;
+/// omega h per substep at rtol = 1e-8 (tuned against a Dopri5 reference at rtol 1e-12: the
+/// roll model at phi = 0.3 rad stays within 1e-10 of the peak, `tests/roll_exponential.rs`).
+pub const THETA: f64 = 0.5;
+/// A Picard update smaller than this fraction of atol + rtol |X| ends the iteration.
+pub const PICARD_TOLERANCE: f64 = 1e-3;
+/// Most Picard iterations per substep.
+pub const MAX_ITERATIONS: usize = 12;
+/// Most substeps per communication step (beyond: refused, the slave falls back to Dopri5).
+pub const MAX_SUBSTEPS: usize = 1_000_000;
+/// Distinct step sizes remembered (a master's fixed step and an alternate one).
+pub const CACHE_SIZE: usize = 2;
+/// Largest state dimension (stage values live in fixed arrays).
+pub const MAX_STATES: usize = 8;
+/// Largest number of remainder components.
+pub const MAX_REMAINDER: usize = 2;
+
+/// A model x' = A x + B u + N(x) whose linear part is given by a function linear in (x, u)
+/// (plain physics: the model's own equations split in two). The road slope must not enter
+/// the derivatives (the integrated-damping states of the roll models).
+pub trait SemiLinear {
+    fn dimension(&self) -> usize;
+    /// Number of road inputs u.
+    fn inputs(&self) -> usize;
+    /// A x + B u.
+    fn linear_derivatives(&self, x: &[f64], u: &[f64], dx: &mut [f64]);
+    /// The state components N writes (empty: a linear model).
+    fn remainder_support(&self) -> &[usize];
+    /// N(x) on `remainder_support` (one value per component there).
+    fn remainder(&self, x: &[f64], n: &mut [f64]);
+    /// An upper bound of the rates (|eigenvalues| of the Jacobian) of any motion \[1/s\].
+    fn rate_bound(&self) -> f64;
+}
+
+/// Why a step was not taken (the state is then unspecified: the caller restores it).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExponentialError {
+    /// The transition for this step size cannot be formed (too long, not finite).
+    Transition(String),
+    /// More than [`MAX_SUBSTEPS`] substeps.
+    TooManySubsteps,
+    /// The Picard iteration did not converge.
+    NotConverged,
+    /// The state is no longer finite.
+    NotFinite,
+}
+
+impl std::fmt::Display for ExponentialError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Transition(e) => write!(f, "{e}"),
+            Self::TooManySubsteps => write!(f, "more than {MAX_SUBSTEPS} substeps"),
+            Self::NotConverged => write!(f, "the collocation iteration did not converge"),
+            Self::NotFinite => write!(f, "the state is no longer finite"),
+        }
+    }
+}
+
+/// The matrices of one step size.
+#[derive(Clone, Debug)]
+struct Slot {
+    dt_bits: u64,
+    substeps: usize,
+    /// Per point p (the nodes, then the end): Phi (n x n), G0 = h P_0 B (n x m),
+    /// G1 = h^2 P_1 B (n x m), then W_pj (n x q) for each node j; row-major.
+    data: Vec<f64>,
+}
+
+/// The exponential collocation stepper of one model (module documentation).
+#[derive(Clone, Debug)]
+pub struct ExponentialStepper {
+    n: usize,
+    m: usize,
+    /// The remainder's components (q of them) and its node count (0 for a linear model).
+    support: Vec<usize>,
+    nodes: usize,
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    rtol: f64,
+    atol: Vec<f64>,
+    rate_bound: f64,
+    slots: Vec<Slot>,
+    /// Slot used last, and the next one to replace when full.
+    last: usize,
+    next: usize,
+}
+
+/// The s Gauss-Legendre nodes on [0, 1].
+fn gauss_nodes(s: usize) -> Vec<f64> {
+    match s {
+        0 => vec![],
+        4 => {
+            let (a, b) = (3.0 / 7.0, 2.0 / 7.0 * (6.0f64 / 5.0).sqrt());
+            let r = [
+                -(a + b).sqrt(),
+                -(a - b).sqrt(),
+                (a - b).sqrt(),
+                (a + b).sqrt(),
+            ];
+            r.iter().map(|x| (1.0 + x) / 2.0).collect()
+        }
+        _ => unreachable!("only 0 or {NODES} nodes"),
+    }
+}
+
+/// Monomial coefficients L_jk of the Lagrange basis polynomials l_j of `nodes`.
+fn lagrange(nodes: &[f64]) -> Vec<Vec<f64>> {
+    (0..nodes.len())
+        .map(|j| {
+            let mut p = vec![1.0];
+            for (_, c) in nodes.iter().enumerate().filter(|(k, _)| *k != j) {
+                let d = nodes[j] - c;
+                // p * (tau - c) / d
+                let mut q = vec![0.0; p.len() + 1];
+                for (i, v) in p.iter().enumerate() {
+                    q[i + 1] += v / d;
+                    q[i] -= c * v / d;
+                }
+                p = q;
+            }
+            p
+        })
+        .collect()
+}
+
+/// k!
+fn factorial(k: usize) -> f64 {
+    (1..=k).map(|i| i as f64).product()
+}
+
+impl ExponentialStepper {
+    /// A and B of `model` by its linear part at unit vectors (exact for a linear function),
+    /// tolerances rtol and atol_i = rtol * nominal_i.
+    pub fn new(model: &dyn SemiLinear, rtol: f64, nominal: &[f64]) -> Result<Self, String> {
+        let (n, m) = (model.dimension(), model.inputs());
+        let support = model.remainder_support().to_vec();
+        if n > MAX_STATES || m > MAX_STATES || support.len() > MAX_REMAINDER || nominal.len() != n {
+            return Err(format!(
+                "exponential stepping takes at most {MAX_STATES} states and inputs and \
+                 {MAX_REMAINDER} remainder components"
+            ));
+        }
+        let (mut a, mut b) = (DMatrix::zeros(n, n), DMatrix::zeros(n, m));
+        let mut dx = vec![0.0; n];
+        for j in 0..n + m {
+            let mut x = vec![0.0; n];
+            let mut u = vec![0.0; m];
+            if j < n {
+                x[j] = 1.0;
+            } else {
+                u[j - n] = 1.0;
+            }
+            model.linear_derivatives(&x, &u, &mut dx);
+            for i in 0..n {
+                match j < n {
+                    true => a[(i, j)] = dx[i],
+                    false => b[(i, j - n)] = dx[i],
+                }
+            }
+        }
+        let nodes = if support.is_empty() { 0 } else { NODES };
+        Ok(ExponentialStepper {
+            n,
+            m,
+            support,
+            nodes,
+            a,
+            b,
+            rtol,
+            atol: nominal.iter().map(|v| rtol * v.abs()).collect(),
+            rate_bound: model.rate_bound(),
+            slots: Vec::new(),
+            last: 0,
+            next: 0,
+        })
+    }
+
+    fn q(&self) -> usize {
+        self.support.len()
+    }
+
+    fn point_len(&self) -> usize {
+        let (n, m) = (self.n, self.m);
+        n * n + 2 * n * m + self.nodes * n * self.q()
+    }
+
+    /// Substeps for a step of `dt` (module documentation).
+    fn substeps(&self, dt: f64) -> Result<usize, ExponentialError> {
+        if self.nodes == 0 {
+            return Ok(1);
+        }
+        let theta = THETA * (self.rtol / 1e-8).powf(1.0 / 8.0);
+        let m = (dt * self.rate_bound / theta).ceil().max(1.0);
+        // NaN (a rate bound that is not finite) is refused too.
+        if m.is_nan() || m > MAX_SUBSTEPS as f64 {
+            return Err(ExponentialError::TooManySubsteps);
+        }
+        Ok(m as usize)
+    }
+
+    /// The matrices of substep h = dt / substeps at every point (module documentation).
+    fn build(&self, dt: f64, substeps: usize, data: &mut Vec<f64>) -> Result<(), String> {
+        let (n, s) = (self.n, self.nodes);
+        let h = dt / substeps as f64;
+        let chain = s.max(2);
+        let size = n * (1 + chain);
+        let mut aug = DMatrix::zeros(size, size);
+        aug.view_mut((0, 0), (n, n)).copy_from(&(&self.a * h));
+        for k in 0..chain {
+            for i in 0..n {
+                aug[(k * n + i, (k + 1) * n + i)] = 1.0;
+            }
+        }
+        let stepper = ExactStepper::new(aug, n);
+        let nodes = gauss_nodes(s);
+        let basis = lagrange(&nodes);
+        let points: Vec<f64> = nodes.iter().copied().chain([1.0]).collect();
+        data.clear();
+        for c in points {
+            let e = stepper.transition(c)?;
+            let block = |k: usize| e.view((0, (k + 1) * n), (n, n)).into_owned();
+            let phi = e.view((0, 0), (n, n)).into_owned();
+            let g0 = block(0) * &self.b * h;
+            let g1 = block(1) * &self.b * (h * h);
+            push_rows(data, &phi);
+            push_rows(data, &g0);
+            push_rows(data, &g1);
+            for l in &basis {
+                let mut w = DMatrix::zeros(n, n);
+                for (k, coefficient) in l.iter().enumerate() {
+                    w += block(k) * (h * coefficient * factorial(k));
+                }
+                let w = DMatrix::from_fn(n, self.q(), |i, j| w[(i, self.support[j])]);
+                push_rows(data, &w);
+            }
+        }
+        debug_assert_eq!(data.len(), (s + 1) * self.point_len());
+        Ok(())
+    }
+
+    /// The slot for `dt`, built when missing.
+    fn slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
+        let bits = dt.to_bits();
+        if self.last < self.slots.len() && self.slots[self.last].dt_bits == bits {
+            return Ok(self.last);
+        }
+        if let Some(i) = self.slots.iter().position(|s| s.dt_bits == bits) {
+            self.last = i;
+            return Ok(i);
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ExponentialError::Transition(format!(
+                "the step size {dt} s is not finite and positive"
+            )));
+        }
+        let substeps = self.substeps(dt)?;
+        let i = if self.slots.len() < CACHE_SIZE {
+            self.slots.push(Slot {
+                dt_bits: bits,
+                substeps,
+                data: Vec::new(),
+            });
+            self.slots.len() - 1
+        } else {
+            let i = self.next;
+            self.next = (self.next + 1) % CACHE_SIZE;
+            i
+        };
+        let mut data = std::mem::take(&mut self.slots[i].data);
+        let built = self.build(dt, substeps, &mut data);
+        let slot = &mut self.slots[i];
+        slot.data = data;
+        if let Err(e) = built {
+            slot.dt_bits = f64::NAN.to_bits();
+            return Err(ExponentialError::Transition(e));
+        }
+        (slot.dt_bits, slot.substeps) = (bits, substeps);
+        self.last = i;
+        Ok(i)
+    }
+
+    /// Advances `x` over `dt` for the road u0 + r s (module documentation).
+    pub fn step(
+        &mut self,
+        model: &dyn SemiLinear,
+        dt: f64,
+        x: &mut [f64],
+        u0: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        let i = self.slot(dt)?;
+        let slot = &self.slots[i];
+        let h = dt / slot.substeps as f64;
+        let mut u = [0.0; MAX_STATES];
+        for k in 0..slot.substeps {
+            for j in 0..self.m {
+                u[j] = u0[j] + r[j] * (k as f64 * h);
+            }
+            self.substep(model, &slot.data, x, &u[..self.m], r)?;
+        }
+        if x.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(ExponentialError::NotFinite)
+        }
+    }
+
+    /// One substep from x (u: the road at its start).
+    fn substep(
+        &self,
+        model: &dyn SemiLinear,
+        data: &[f64],
+        x: &mut [f64],
+        u: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        let (n, m, s, q) = (self.n, self.m, self.nodes, self.q());
+        let len = self.point_len();
+        // The linear response XL at every point.
+        let mut xl = [[0.0; MAX_STATES]; NODES + 1];
+        for (p, out) in xl.iter_mut().enumerate().take(s + 1) {
+            let d = &data[p * len..p * len + n * n + 2 * n * m];
+            for (row, o) in out.iter_mut().enumerate().take(n) {
+                let phi = &d[row * n..(row + 1) * n];
+                let g0 = &d[n * n + row * m..n * n + (row + 1) * m];
+                let g1 = &d[n * n + n * m + row * m..n * n + n * m + (row + 1) * m];
+                *o = dot(phi, x) + dot(g0, u) + dot(g1, r);
+            }
+        }
+        if s == 0 {
+            x.copy_from_slice(&xl[0][..n]);
+            return Ok(());
+        }
+        let weights = |p: usize, j: usize| {
+            let start = p * len + n * n + 2 * n * m + j * n * q;
+            &data[start..start + n * q]
+        };
+        let mut stage = xl;
+        let mut values = [[0.0; MAX_REMAINDER]; NODES];
+        let mut converged = false;
+        for _ in 0..MAX_ITERATIONS {
+            for j in 0..s {
+                model.remainder(&stage[j][..n], &mut values[j][..q]);
+            }
+            let mut change: f64 = 0.0;
+            for i in 0..s {
+                for row in 0..n {
+                    let mut v = xl[i][row];
+                    for (j, value) in values.iter().enumerate().take(s) {
+                        v += dot(&weights(i, j)[row * q..(row + 1) * q], &value[..q]);
+                    }
+                    let scale = self.atol[row] + self.rtol * v.abs();
+                    let d = (v - stage[i][row]).abs() / scale;
+                    // NaN sticks (f64::max would drop it): it never converges.
+                    change = if d > change || d.is_nan() { d } else { change };
+                    stage[i][row] = v;
+                }
+            }
+            if change <= PICARD_TOLERANCE {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return Err(ExponentialError::NotConverged);
+        }
+        for (row, o) in x.iter_mut().enumerate() {
+            let mut v = xl[s][row];
+            for (j, value) in values.iter().enumerate().take(s) {
+                v += dot(&weights(s, j)[row * q..(row + 1) * q], &value[..q]);
+            }
+            *o = v;
+        }
+        Ok(())
+    }
+}
+
+fn push_rows(data: &mut Vec<f64>, m: &DMatrix<f64>) {
+    for i in 0..m.nrows() {
+        data.extend(m.row(i).iter());
+    }
+}
+
+#[inline(always)]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
