@@ -84,6 +84,11 @@ pub trait OdeBinding: 'static {
     fn semilinear(_model: &Self::Model) -> Option<&dyn SemiLinear> {
         None
     }
+    /// Whether every output is certainly finite in state `x` on `road`, by a bound cheaper
+    /// than evaluating them all (the FMI layer's check after every step); false: not shown.
+    fn outputs_bounded(_model: &Self::Model, _x: &[f64], _road: &Road) -> bool {
+        false
+    }
 }
 
 type OutputOf<M> = <M as OdeModel>::Output;
@@ -265,6 +270,15 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
 
     fn calculated_parameters(&self) -> Vec<(u32, f64)> {
         self.calculated.clone()
+    }
+
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        let lines = Self::road(inputs);
+        let road = Road {
+            value: lines.value(),
+            slope: lines.slope(),
+        };
+        B::outputs_bounded(&self.model, &self.x, &road)
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {

@@ -108,6 +108,11 @@ impl OdeBinding for Roll1DofFmu {
         alone.then_some(&model.model as &dyn SemiLinear)
     }
 
+    /// Without comfort outputs: the model's bound (the comfort figures are then 0).
+    fn outputs_bounded(model: &Self::Model, x: &[f64], road: &Road) -> bool {
+        Self::semilinear(model).is_some() && model.model.outputs_bounded(x, road)
+    }
+
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
         use ComfortOutput::Model as M;
         let p = Parameters::from_values(v);

@@ -260,16 +260,29 @@ impl ExponentialStepper {
             let phi = e.view((0, 0), (n, n)).into_owned();
             let g0 = block(0) * &self.b * h;
             let g1 = block(1) * &self.b * (h * h);
-            push_rows(data, &phi);
-            push_rows(data, &g0);
-            push_rows(data, &g1);
-            for l in &basis {
-                let mut w = DMatrix::zeros(n, n);
-                for (k, coefficient) in l.iter().enumerate() {
-                    w += block(k) * (h * coefficient * factorial(k));
+            let weights: Vec<DMatrix<f64>> = basis
+                .iter()
+                .map(|l| {
+                    let mut w = DMatrix::zeros(n, n);
+                    for (k, coefficient) in l.iter().enumerate() {
+                        w += block(k) * (h * coefficient * factorial(k));
+                    }
+                    w
+                })
+                .collect();
+            // Rows [Phi G0 G1] over z = [x; u; r], then rows of W over [N_1; ..; N_s].
+            for i in 0..n {
+                data.extend(
+                    phi.row(i)
+                        .iter()
+                        .chain(g0.row(i).iter())
+                        .chain(g1.row(i).iter()),
+                );
+            }
+            for i in 0..n {
+                for w in &weights {
+                    data.extend(self.support.iter().map(|&k| w[(i, k)]));
                 }
-                let w = DMatrix::from_fn(n, self.q(), |i, j| w[(i, self.support[j])]);
-                push_rows(data, &w);
             }
         }
         debug_assert_eq!(data.len(), (s + 1) * self.point_len());
@@ -353,40 +366,37 @@ impl ExponentialStepper {
         r: &[f64],
     ) -> Result<(), ExponentialError> {
         let (n, m, s, q) = (self.n, self.m, self.nodes, self.q());
-        let len = self.point_len();
+        let (len, width, stages) = (self.point_len(), n + 2 * m, s * q);
+        let mut z = [0.0; 3 * MAX_STATES];
+        z[..n].copy_from_slice(x);
+        z[n..n + m].copy_from_slice(u);
+        z[n + m..width].copy_from_slice(r);
+        let z = &z[..width];
         // The linear response XL at every point.
         let mut xl = [[0.0; MAX_STATES]; NODES + 1];
         for (p, out) in xl.iter_mut().enumerate().take(s + 1) {
-            let d = &data[p * len..p * len + n * n + 2 * n * m];
-            for (row, o) in out.iter_mut().enumerate().take(n) {
-                let phi = &d[row * n..(row + 1) * n];
-                let g0 = &d[n * n + row * m..n * n + (row + 1) * m];
-                let g1 = &d[n * n + n * m + row * m..n * n + n * m + (row + 1) * m];
-                *o = dot(phi, x) + dot(g0, u) + dot(g1, r);
+            let d = &data[p * len..p * len + n * width];
+            for (row, o) in d.chunks_exact(width).zip(out.iter_mut()) {
+                *o = dot(row, z);
             }
         }
         if s == 0 {
             x.copy_from_slice(&xl[0][..n]);
             return Ok(());
         }
-        let weights = |p: usize, j: usize| {
-            let start = p * len + n * n + 2 * n * m + j * n * q;
-            &data[start..start + n * q]
-        };
+        // Rows of W at point p over the remainder values [N_1; ..; N_s].
+        let weights = |p: usize| &data[p * len + n * width..(p + 1) * len];
         let mut stage = xl;
-        let mut values = [[0.0; MAX_REMAINDER]; NODES];
+        let mut values = [0.0; NODES * MAX_REMAINDER];
         let mut converged = false;
         for _ in 0..MAX_ITERATIONS {
-            for j in 0..s {
-                model.remainder(&stage[j][..n], &mut values[j][..q]);
+            for (j, chunk) in values[..stages].chunks_exact_mut(q).enumerate() {
+                model.remainder(&stage[j][..n], chunk);
             }
             let mut change: f64 = 0.0;
             for i in 0..s {
-                for row in 0..n {
-                    let mut v = xl[i][row];
-                    for (j, value) in values.iter().enumerate().take(s) {
-                        v += dot(&weights(i, j)[row * q..(row + 1) * q], &value[..q]);
-                    }
+                for (row, w) in weights(i).chunks_exact(stages).enumerate() {
+                    let v = xl[i][row] + dot(w, &values[..stages]);
                     let scale = self.atol[row] + self.rtol * v.abs();
                     let d = (v - stage[i][row]).abs() / scale;
                     // NaN sticks (f64::max would drop it): it never converges.
@@ -402,20 +412,14 @@ impl ExponentialStepper {
         if !converged {
             return Err(ExponentialError::NotConverged);
         }
-        for (row, o) in x.iter_mut().enumerate() {
-            let mut v = xl[s][row];
-            for (j, value) in values.iter().enumerate().take(s) {
-                v += dot(&weights(s, j)[row * q..(row + 1) * q], &value[..q]);
-            }
-            *o = v;
+        for ((o, w), l) in x
+            .iter_mut()
+            .zip(weights(s).chunks_exact(stages))
+            .zip(&xl[s])
+        {
+            *o = l + dot(w, &values[..stages]);
         }
         Ok(())
-    }
-}
-
-fn push_rows(data: &mut Vec<f64>, m: &DMatrix<f64>) {
-    for i in 0..m.nrows() {
-        data.extend(m.row(i).iter());
     }
 }
 

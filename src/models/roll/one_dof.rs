@@ -18,6 +18,10 @@ use super::passenger::Passenger;
 use crate::integrate::{OdeModel, Road, SemiLinear};
 use crate::models::checks::{hz, positive};
 
+/// Largest magnitude of a parameter, jet entry or road value for which
+/// [`Roll1Dof::outputs_bounded`] (and Roll3Dof's) vouch.
+pub const OUTPUT_BOUND: f64 = 1e100;
+
 pub const FRONT: usize = 0;
 pub const REAR: usize = 1;
 
@@ -176,6 +180,27 @@ impl Roll1Dof {
         let d4 = (-gam * d3 - chi * d2 + mgh * (c * d2 - s * d1 * d1)) / j;
         jet[2..].copy_from_slice(&[d2, d3, d4]);
         jet
+    }
+
+    /// Whether every output (`RollOutput`, no derivative) is certainly finite: each is a sum
+    /// of at most four products of a parameter with an entry of the jet, a road value or
+    /// phi'^2, so magnitudes up to [`OUTPUT_BOUND`] keep each product below 1e300.
+    pub fn outputs_bounded(&self, x: &[f64], road: &Road) -> bool {
+        let jet = self.jet_to(x, road, 3);
+        let parameters = [
+            self.axles[FRONT].roll_stiffness(),
+            self.axles[REAR].roll_stiffness(),
+            self.axles[FRONT].roll_damping(),
+            self.axles[REAR].roll_damping(),
+            self.passenger.height,
+            self.passenger.offset,
+            self.gravity,
+        ];
+        jet.iter()
+            .chain(road.value)
+            .chain(road.slope)
+            .chain(&parameters)
+            .all(|v| v.abs() <= OUTPUT_BOUND)
     }
 
     /// k-th derivative (k <= 2) of output `o`.

@@ -20,7 +20,7 @@
 use nalgebra::{dmatrix, DMatrix};
 
 use super::axle::{AxleRoll, TireRoll};
-use super::one_dof::{Roll1Dof, FRONT, REAR};
+use super::one_dof::{Roll1Dof, FRONT, OUTPUT_BOUND, REAR};
 use super::passenger::Passenger;
 use crate::integrate::{OdeModel, Road};
 use crate::linear::{Observation, SecondOrderSystem};
@@ -198,6 +198,34 @@ impl Roll3Dof {
             x.extend([phi[1 + i], p]);
         }
         x
+    }
+
+    /// Whether every output is certainly finite: each is a sum of at most four products of a
+    /// parameter with an angle, rate, acceleration or road value, all at most
+    /// [`OUTPUT_BOUND`] in magnitude.
+    pub fn outputs_bounded(&self, x: &[f64], road: &Road) -> bool {
+        let k = self.kinematics(x, road);
+        let body = &self.body;
+        let axle = |i: usize| {
+            [
+                self.axles()[i].roll_stiffness(),
+                self.axles()[i].roll_damping(),
+            ]
+        };
+        let tire = |i: usize| [self.tires[i].roll_stiffness(), self.tires[i].roll_damping()];
+        let parameters = [body.passenger.height, body.passenger.offset, body.gravity];
+        k.phi
+            .iter()
+            .chain(&k.rate)
+            .chain(&[k.acceleration])
+            .chain(road.value)
+            .chain(road.slope)
+            .chain(&parameters)
+            .chain(&axle(FRONT))
+            .chain(&axle(REAR))
+            .chain(&tire(FRONT))
+            .chain(&tire(REAR))
+            .all(|v| v.abs() <= OUTPUT_BOUND)
     }
 
     /// Angles, rates and body acceleration from the first-order state.
