@@ -49,7 +49,7 @@ pub const MAX_SUBSTEPS: usize = 1_000_000;
 /// Distinct step sizes remembered (a master's fixed step and an alternate one).
 pub const CACHE_SIZE: usize = 2;
 /// Largest state dimension (stage values live in fixed arrays).
-pub const MAX_STATES: usize = 8;
+pub const MAX_STATES: usize = 6;
 /// Largest number of remainder components.
 pub const MAX_REMAINDER: usize = 2;
 

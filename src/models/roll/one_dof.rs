@@ -20,7 +20,7 @@ use crate::models::checks::{hz, positive};
 
 /// Largest magnitude of a parameter, jet entry or road value for which
 /// [`Roll1Dof::outputs_bounded`] (and Roll3Dof's) vouch.
-pub const OUTPUT_BOUND: f64 = 1e100;
+pub const OUTPUT_BOUND: f64 = 1e60;
 
 pub const FRONT: usize = 0;
 pub const REAR: usize = 1;
@@ -182,21 +182,26 @@ impl Roll1Dof {
         jet
     }
 
-    /// Whether every output (`RollOutput`, no derivative) is certainly finite: each is a sum
-    /// of at most four products of a parameter with an entry of the jet, a road value or
-    /// phi'^2, so magnitudes up to [`OUTPUT_BOUND`] keep each product below 1e300.
+    /// Whether every output (`RollOutput`, no derivative) is certainly finite, without the
+    /// sine: with the parameters (and 1/J_x), the state, the road and phi' at most
+    /// [`OUTPUT_BOUND`] = 1e60 in magnitude, phi'' (seven such products over J_x) stays below
+    /// 1e182 and every output (a few products of a parameter with phi, phi', phi'', phi'^2 or
+    /// a road value) below 1e243.
     pub fn outputs_bounded(&self, x: &[f64], road: &Road) -> bool {
-        let jet = self.jet_to(x, road, 3);
+        let rate = self.jet_to(x, road, 2)[1];
         let parameters = [
             self.axles[FRONT].roll_stiffness(),
             self.axles[REAR].roll_stiffness(),
             self.axles[FRONT].roll_damping(),
             self.axles[REAR].roll_damping(),
+            self.overturning_stiffness(),
+            1.0 / self.roll_inertia,
             self.passenger.height,
             self.passenger.offset,
             self.gravity,
+            rate,
         ];
-        jet.iter()
+        x.iter()
             .chain(road.value)
             .chain(road.slope)
             .chain(&parameters)
