@@ -393,18 +393,18 @@ impl ExponentialStepper {
             for (j, chunk) in values[..stages].chunks_exact_mut(q).enumerate() {
                 model.remainder(&stage[j][..n], chunk);
             }
-            let mut change: f64 = 0.0;
+            let mut moved = false;
             for i in 0..s {
                 for (row, w) in weights(i).chunks_exact(stages).enumerate() {
                     let v = xl[i][row] + dot(w, &values[..stages]);
                     let scale = self.atol[row] + self.rtol * v.abs();
-                    let d = (v - stage[i][row]).abs() / scale;
-                    // NaN sticks (f64::max would drop it): it never converges.
-                    change = if d > change || d.is_nan() { d } else { change };
+                    // A NaN update counts as moved: it never converges.
+                    let d = (v - stage[i][row]).abs();
+                    moved |= d > PICARD_TOLERANCE * scale || d.is_nan();
                     stage[i][row] = v;
                 }
             }
-            if change <= PICARD_TOLERANCE {
+            if !moved {
                 converged = true;
                 break;
             }
