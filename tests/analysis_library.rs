@@ -165,7 +165,10 @@ fn hooks() {
     // The same unweighted values (the extra weighted components refine the panels differently).
     // (Outputs of the nonlinear variant only, e.g. the stop forces, are 0 in both.)
     for (a, b) in unweighted.rms.iter().zip(&values.rms) {
-        assert!(a == b || (a / b - 1.0).abs() < RELATIVE_TOLERANCE, "{a} vs {b}");
+        assert!(
+            a == b || (a / b - 1.0).abs() < RELATIVE_TOLERANCE,
+            "{a} vs {b}"
+        );
     }
     let roll = model("Roll1DOF", &[]);
     let case = road_c(&roll, 25.0);
