@@ -654,7 +654,7 @@ pub fn tradeoff(report: &Report, path: &Path) -> Result<Vec<Panel>, String> {
     Ok(vec![panel])
 }
 
-/// The sidecar `write_all` writes beside the PNGs: {file name: [panel]} as JSON, the captions,
+/// The sidecar `write_all` writes beside the PNGs: {file name: \[panel\]} as JSON, the captions,
 /// axis titles (with units) and scales of every panel as drawn.
 pub const AXES_FILE: &str = "plots.json";
 
