@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import RecordingSlave, fmu_path, run_readme_snippet
+from conftest import ROOT, RecordingSlave, fmu_path, run_readme_snippet
 
 CLASS_C = {"road.source": 1, "road.random.class": 2}
 
