@@ -367,6 +367,16 @@ fn model_structure(root: roxmltree::Node, vars: &[Var]) -> Result<String, String
     let outputs_src = child(root, "ModelStructure")
         .and_then(|m| child(m, "Outputs"))
         .ok_or("ModelStructure/Outputs is required")?;
+    // The factor of every declared dependency: "fixed" (constant after initialization: the
+    // linear models), or what the source's `<Outputs dependenciesKind="...">` says for a model
+    // whose factors change in time (FMI 2.0 ModelStructure: "dependent" for a switching
+    // nonlinear variant or a road rate V h'(x)).
+    let kind = outputs_src.attribute("dependenciesKind").unwrap_or("fixed");
+    if !matches!(kind, "fixed" | "dependent") {
+        return Err(format!(
+            "ModelStructure/Outputs: dependenciesKind {kind:?} is neither fixed nor dependent"
+        ));
+    }
     let mut declared: HashMap<usize, Vec<usize>> = HashMap::new();
     for u in outputs_src.children().filter(|n| n.has_tag_name("Unknown")) {
         let name = u.attribute("name").ok_or("Unknown without name")?;
@@ -400,7 +410,7 @@ fn model_structure(root: roxmltree::Node, vars: &[Var]) -> Result<String, String
             v.name
         ))?;
         let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
-        let kinds = vec!["fixed"; deps.len()].join(" ");
+        let kinds = vec![kind; deps.len()].join(" ");
         writeln!(
             xml,
             "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",

@@ -448,7 +448,8 @@
     <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
-    <Outputs>
+    <!-- dependent: with a nonlinear element on, the factors change at every switch (stick/slip, contact, damper side) -->
+    <Outputs dependenciesKind="dependent">
       <Unknown name="body.z" dependencies=""/>
       <Unknown name="body.v" dependencies=""/>
       <Unknown name="body.a" dependencies="road.front.h road.front.h_dot road.rear.h road.rear.h_dot"/>

@@ -167,7 +167,8 @@
     <!-- @fragment road_source.xml -->
   </ModelVariables>
   <ModelStructure>
-    <Outputs>
+    <!-- dependent: with a nonlinear element on, the factors change at every switch (stick/slip, contact, damper side) -->
+    <Outputs dependenciesKind="dependent">
       <Unknown name="body.z" dependencies=""/>
       <Unknown name="body.v" dependencies="road.h"/>
       <Unknown name="body.a" dependencies="road.h road.h_dot"/>

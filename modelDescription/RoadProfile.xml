@@ -211,7 +211,8 @@
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
-    <Outputs>
+    <!-- dependent: road rates V h'(x), their factor h'(x) changes as the vehicle advances -->
+    <Outputs dependenciesKind="dependent">
       <Unknown name="travelled_distance" dependencies=""/>
       <Unknown name="road.h" dependencies=""/>
       <Unknown name="road.h_dot" dependencies="vehicle.speed"/>

@@ -80,9 +80,13 @@ def _weighted_rms(values, weighted, settle, duration):
     accumulated = values.get(weighted + "_rms")
     if accumulated is None or settle is None or duration is None:
         return rms(values[weighted])
+    if duration <= 0:
+        raise ValueError(f"the evaluated window is {duration} s: give a positive duration")
     stop = settle + duration
     mean_square = (accumulated[-1] ** 2 * stop - accumulated[0] ** 2 * settle) / duration
-    return math.sqrt(max(mean_square, 0.0))  # max: round-off of a difference of squares
+    # Only round-off of a difference of squares may make it negative.
+    assert mean_square > -1e-9 * accumulated[-1] ** 2 * stop / duration, mean_square
+    return math.sqrt(max(mean_square, 0.0))
 
 
 def static_load(vehicle):
