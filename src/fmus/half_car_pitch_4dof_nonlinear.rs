@@ -7,6 +7,7 @@ use super::comfort_outputs::half_car_comfort;
 use super::either_slave::Choice;
 use super::half_car_pitch_4dof::{axle_loads, linear_car, HalfCarPitch4DofFmu};
 use super::linear_slave::LinearBinding;
+use super::nonlinear_elements::Elements;
 use super::ode_slave::{OdeBinding, OdeSetup};
 use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
@@ -17,116 +18,58 @@ use crate::models::nonlinear::half_car::{
     airborne, wheel, wheel_rate, NonlinearAxle, NonlinearHalfCar, Output as O, DISSIPATED, THETA,
     THETA_RATE, V_S, Z_S,
 };
-use crate::models::nonlinear::{
-    Coulomb, Damper, DamperTable, Stop, Stops, Suspension, UnilateralTire,
-};
+use crate::models::nonlinear::UnilateralTire;
 
-/// One axle's nonlinear parameters, by the generated field names.
-struct Elements {
-    name: &'static str,
-    kind: i32,
-    c: f64,
-    mu: f64,
-    a: f64,
-    b: f64,
-    v_b: f64,
-    table_vr: u32,
-    friction: f64,
-    bump: (f64, f64),
-    rebound: (f64, f64),
+/// One axle's nonlinear elements and whether its tire is unilateral.
+struct Axle {
+    elements: Elements,
     unilateral: bool,
 }
 
-/// Both axles' [`Elements`].
-fn axles(p: &Parameters) -> [Elements; 2] {
+/// Both axles' [`Axle`], by the generated field names.
+fn axles(p: &Parameters) -> [Axle; 2] {
     [
-        Elements {
-            name: "front",
-            kind: p.damper_front_kind,
-            c: p.front_damping_coefficient,
-            mu: p.damper_front_asymmetry,
-            a: p.damper_front_sqrt_force,
-            b: p.damper_front_linear_deviation,
-            v_b: p.damper_front_blow_off_velocity,
-            table_vr: vr::DAMPER_FRONT_TABLE,
-            friction: p.friction_front_force,
-            bump: (p.bump_stop_front_clearance, p.bump_stop_front_stiffness),
-            rebound: (
-                p.rebound_stop_front_clearance,
-                p.rebound_stop_front_stiffness,
-            ),
+        Axle {
+            elements: Elements {
+                axle: "front.",
+                kind: p.damper_front_kind,
+                c: p.front_damping_coefficient,
+                mu: p.damper_front_asymmetry,
+                a: p.damper_front_sqrt_force,
+                b: p.damper_front_linear_deviation,
+                v_b: p.damper_front_blow_off_velocity,
+                table_vr: vr::DAMPER_FRONT_TABLE,
+                friction: p.friction_front_force,
+                bump: (p.bump_stop_front_clearance, p.bump_stop_front_stiffness),
+                rebound: (
+                    p.rebound_stop_front_clearance,
+                    p.rebound_stop_front_stiffness,
+                ),
+            },
             unilateral: p.tire_front_unilateral,
         },
-        Elements {
-            name: "rear",
-            kind: p.damper_rear_kind,
-            c: p.rear_damping_coefficient,
-            mu: p.damper_rear_asymmetry,
-            a: p.damper_rear_sqrt_force,
-            b: p.damper_rear_linear_deviation,
-            v_b: p.damper_rear_blow_off_velocity,
-            table_vr: vr::DAMPER_REAR_TABLE,
-            friction: p.friction_rear_force,
-            bump: (p.bump_stop_rear_clearance, p.bump_stop_rear_stiffness),
-            rebound: (p.rebound_stop_rear_clearance, p.rebound_stop_rear_stiffness),
+        Axle {
+            elements: Elements {
+                axle: "rear.",
+                kind: p.damper_rear_kind,
+                c: p.rear_damping_coefficient,
+                mu: p.damper_rear_asymmetry,
+                a: p.damper_rear_sqrt_force,
+                b: p.damper_rear_linear_deviation,
+                v_b: p.damper_rear_blow_off_velocity,
+                table_vr: vr::DAMPER_REAR_TABLE,
+                friction: p.friction_rear_force,
+                bump: (p.bump_stop_rear_clearance, p.bump_stop_rear_stiffness),
+                rebound: (p.rebound_stop_rear_clearance, p.rebound_stop_rear_stiffness),
+            },
             unilateral: p.tire_rear_unilateral,
         },
     ]
 }
 
-impl Elements {
+impl Axle {
     fn all_off(&self) -> bool {
-        self.kind == 0
-            && self.friction == 0.0
-            && self.bump.1 == 0.0
-            && self.rebound.1 == 0.0
-            && !self.unilateral
-    }
-
-    fn damper(&self, v: &Values) -> Result<Damper, String> {
-        let (c, axle) = (self.c, self.name);
-        Ok(match self.kind {
-            0 => Damper::Linear { c },
-            1 => Damper::Bilinear { c, mu: self.mu },
-            2 => Damper::Figure41 {
-                c,
-                a: self.a,
-                b: self.b,
-                v_b: self.v_b,
-            },
-            3 => {
-                let variable = format!("damper.{axle}.table");
-                let name = v.string(self.table_vr);
-                if name.is_empty() {
-                    return Err(format!(
-                        "{variable} is empty: name a CSV file (damper.{axle}.kind = 3)"
-                    ));
-                }
-                Damper::Table(DamperTable::read(&v.resource_file(name, &variable)?)?)
-            }
-            k => return Err(format!("damper.{axle}.kind = {k} must be 0, 1, 2 or 3")),
-        })
-    }
-
-    fn suspension(&self, v: &Values, wheel_rate: f64) -> Result<Suspension, String> {
-        let stop = |(clearance, stiffness): (f64, f64)| {
-            (stiffness != 0.0).then_some(Stop {
-                clearance,
-                stiffness,
-            })
-        };
-        Ok(Suspension {
-            wheel_rate,
-            damper: self.damper(v)?,
-            damper_ratio: 1.0,
-            stops: Stops {
-                bump: stop(self.bump),
-                rebound: stop(self.rebound),
-            },
-            friction: Coulomb {
-                force: self.friction,
-            },
-        })
+        self.elements.all_off() && !self.unilateral
     }
 }
 
@@ -135,9 +78,7 @@ pub struct AllLinear;
 
 impl Choice for AllLinear {
     fn first(v: &Values) -> bool {
-        axles(&Parameters::from_values(v))
-            .iter()
-            .all(Elements::all_off)
+        axles(&Parameters::from_values(v)).iter().all(Axle::all_off)
     }
 }
 
@@ -167,7 +108,9 @@ impl OdeBinding for HalfCarPitch4DofNonlinear {
         for j in 0..2 {
             let (e, l) = (&elements[j], &linear_axles[j]);
             built.push(NonlinearAxle {
-                suspension: e.suspension(v, l.suspension.spring_stiffness)?,
+                suspension: e
+                    .elements
+                    .suspension(v, l.suspension.spring_stiffness, 1.0)?,
                 unsprung_mass: l.unsprung_mass,
                 tire: UnilateralTire {
                     stiffness: 2.0 * l.tire_stiffness,

@@ -13,6 +13,7 @@ pub mod half_car_common;
 pub mod half_car_pitch_2dof;
 pub mod half_car_pitch_4dof;
 pub mod half_car_pitch_4dof_nonlinear;
+mod nonlinear_elements;
 pub mod quarter_car_1dof;
 pub mod quarter_car_2dof;
 pub mod quarter_car_3dof;

@@ -6,11 +6,10 @@
 //! static load added to their dynamic tire force for `tire.total_force` ([`one_dof::Linear`],
 //! [`two_dof::Linear`]).
 
-use std::path::PathBuf;
-
 use super::comfort_outputs::quarter_car_comfort;
 use super::either_slave::Choice;
 use super::linear_slave::LinearBinding;
+use super::nonlinear_elements::Elements;
 use super::ode_slave::{OdeBinding, OdeSetup};
 use super::quarter_car_1dof::QuarterCar1DofFmu;
 use super::quarter_car_2dof::QuarterCar2DofFmu;
@@ -21,97 +20,26 @@ use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::integrate::Road;
 use crate::models::nonlinear::quarter_car::{AIRBORNE, DISSIPATED, V_S, V_U, Z_S, Z_U};
-use crate::models::nonlinear::{
-    Coulomb, Damper, DamperTable, NonlinearQuarterCar, Output as O, Stop, Stops, Suspension,
-    UnilateralTire, Wheel,
-};
+use crate::models::nonlinear::{NonlinearQuarterCar, Output as O, UnilateralTire, Wheel};
 
-/// The nonlinear parameters both descriptions declare (read by the `elements!` macro).
-pub struct Elements {
-    pub kind: i32,
-    pub c: f64,
-    pub mu: f64,
-    pub a: f64,
-    pub b: f64,
-    pub v_b: f64,
-    pub friction: f64,
-    pub bump: (f64, f64),
-    pub rebound: (f64, f64),
-}
-
-/// [`Elements`] from the generated `Parameters` of either quarter car, by variable name.
+/// [`Elements`] from the generated `Parameters` and `vr` of either quarter car, by variable name.
 macro_rules! elements {
     ($p:expr) => {{
         let p = &$p;
         Elements {
+            axle: "",
             kind: p.damper_kind,
             c: p.damping_coefficient,
             mu: p.damper_asymmetry,
             a: p.damper_sqrt_force,
             b: p.damper_linear_deviation,
             v_b: p.damper_blow_off_velocity,
+            table_vr: vr::DAMPER_TABLE,
             friction: p.friction_force,
             bump: (p.bump_stop_clearance, p.bump_stop_stiffness),
             rebound: (p.rebound_stop_clearance, p.rebound_stop_stiffness),
         }
     }};
-}
-
-impl Elements {
-    /// True when every nonlinear element is off (the linear model, exact step).
-    pub fn all_off(&self) -> bool {
-        self.kind == 0 && self.friction == 0.0 && self.bump.1 == 0.0 && self.rebound.1 == 0.0
-    }
-
-    /// The suspension at the wheel: wheel rate K gamma, damper ratio tau = sqrt(delta).
-    fn suspension(
-        &self,
-        v: &Values,
-        table_vr: u32,
-        wheel_rate: f64,
-        tau: f64,
-    ) -> Result<Suspension, String> {
-        let c = self.c;
-        let damper = match self.kind {
-            0 => Damper::Linear { c },
-            1 => Damper::Bilinear { c, mu: self.mu },
-            2 => Damper::Figure41 {
-                c,
-                a: self.a,
-                b: self.b,
-                v_b: self.v_b,
-            },
-            3 => Damper::Table(DamperTable::read(&table_path(v, table_vr)?)?),
-            k => return Err(format!("damper.kind = {k} must be 0, 1, 2 or 3")),
-        };
-        let stop = |(clearance, stiffness): (f64, f64)| {
-            (stiffness != 0.0).then_some(Stop {
-                clearance,
-                stiffness,
-            })
-        };
-        Ok(Suspension {
-            wheel_rate,
-            damper,
-            damper_ratio: tau,
-            stops: Stops {
-                bump: stop(self.bump),
-                rebound: stop(self.rebound),
-            },
-            friction: Coulomb {
-                force: self.friction,
-            },
-        })
-    }
-}
-
-/// The CSV file named by `damper.table`: an absolute path, or a name in `resources/`.
-fn table_path(v: &Values, vr: u32) -> Result<PathBuf, String> {
-    let name = v.string(vr);
-    if name.is_empty() {
-        return Err("damper.table is empty: name a CSV file (damper.kind = 3)".into());
-    }
-    v.resource_file(name, "damper.table")
 }
 
 /// The outputs both quarter cars declare, from the generated `vr` module of either (`load`:
@@ -214,7 +142,7 @@ pub mod one_dof {
             let e = elements!(p);
             let car = NonlinearQuarterCar {
                 sprung_mass: p.sprung_mass,
-                suspension: e.suspension(v, vr::DAMPER_TABLE, p.spring_stiffness, 1.0)?,
+                suspension: e.suspension(v, p.spring_stiffness, 1.0)?,
                 wheel: None,
             };
             car.validate()?;
@@ -295,7 +223,7 @@ pub mod two_dof {
             let tau = p.kinematics_delta.sqrt();
             let car = NonlinearQuarterCar {
                 sprung_mass: p.sprung_mass,
-                suspension: e.suspension(v, vr::DAMPER_TABLE, wheel_rate, tau)?,
+                suspension: e.suspension(v, wheel_rate, tau)?,
                 wheel: Some(Wheel {
                     mass: p.unsprung_mass,
                     beta: p.kinematics_beta,
