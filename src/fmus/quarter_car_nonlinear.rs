@@ -42,6 +42,24 @@ macro_rules! elements {
     }};
 }
 
+/// `StaticLoad`: `tire.total_force` of the linear variant, W plus its `tire.force`, with W from
+/// the `static_load` function, `vr` and `Parameters` in scope (either quarter car).
+macro_rules! static_load_output {
+    () => {
+        /// `tire.total_force` of the linear variant: W plus its `tire.force`.
+        pub struct StaticLoad;
+
+        impl StaticLoads for StaticLoad {
+            fn loads(v: &Values) -> Vec<(u32, f64)> {
+                vec![(
+                    vr::TIRE_TOTAL_FORCE,
+                    static_load(&Parameters::from_values(v)),
+                )]
+            }
+        }
+    };
+}
+
 /// The outputs both quarter cars declare, from the generated `vr` module of either (`load`:
 /// the static load W of `tire.total_force`).
 macro_rules! common_outputs {
@@ -108,17 +126,7 @@ pub mod one_dof {
         p.sprung_mass * p.gravity
     }
 
-    /// `tire.total_force` of the linear variant: W plus its `tire.force`.
-    pub struct StaticLoad;
-
-    impl StaticLoads for StaticLoad {
-        fn loads(v: &Values) -> Vec<(u32, f64)> {
-            vec![(
-                vr::TIRE_TOTAL_FORCE,
-                static_load(&Parameters::from_values(v)),
-            )]
-        }
-    }
+    static_load_output!();
 
     /// The linear variant, exact step.
     pub type Linear = PlusStatic<LinearSlave<QuarterCar1DofFmu>, StaticLoad>;
@@ -187,17 +195,7 @@ pub mod two_dof {
         (p.sprung_mass + p.unsprung_mass) * p.gravity
     }
 
-    /// `tire.total_force` of the linear variant: W plus its `tire.force`.
-    pub struct StaticLoad;
-
-    impl StaticLoads for StaticLoad {
-        fn loads(v: &Values) -> Vec<(u32, f64)> {
-            vec![(
-                vr::TIRE_TOTAL_FORCE,
-                static_load(&Parameters::from_values(v)),
-            )]
-        }
-    }
+    static_load_output!();
 
     /// The linear variant, exact step.
     pub type Linear = PlusStatic<LinearSlave<QuarterCar2DofFmu>, StaticLoad>;
