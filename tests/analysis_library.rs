@@ -4,25 +4,20 @@
 
 use std::f64::consts::PI;
 
+mod common;
+
+use common::analysis::{class_c, model};
+
 use ride_comfort::analysis::modes::poles;
-use ride_comfort::analysis::response::{harmonic, wheelbase};
+use ride_comfort::analysis::response::harmonic;
 use ride_comfort::analysis::sweep::{
     damping_sweep, log_space, optimum_scale, with_damping_scale, SweepPoint,
 };
-use ride_comfort::analysis::{model_ids, rms, Hooks, Model, RoadCase, Setting, RELATIVE_TOLERANCE};
+use ride_comfort::analysis::{model_ids, rms, Hooks, Model, RoadCase, RELATIVE_TOLERANCE};
 use ride_comfort::linear::OutputRow;
-use ride_comfort::road::{ClassLevel, RoadClass, SpatialBand};
 
-fn model(id: &str, settings: &[(&str, f64)]) -> Model {
-    let settings: Vec<Setting> = settings
-        .iter()
-        .map(|(n, v)| Setting {
-            name: n.to_string(),
-            value: *v,
-        })
-        .collect();
-    Model::new(id, &settings).unwrap()
-}
+/// The track [m] of the road cases (RoadProfile's default).
+const TRACK: f64 = 1.48;
 
 /// Every packaged vehicle can be analysed (the list comes from the generated descriptions).
 #[test]
@@ -127,16 +122,6 @@ fn massless_axles_are_the_limit_of_a_tiny_inertia() {
     }
 }
 
-fn road_c(m: &Model, speed: f64) -> RoadCase {
-    RoadCase {
-        spectrum: RoadClass::C.spectrum(ClassLevel::Mean).unwrap(),
-        speed,
-        band: SpatialBand::default(),
-        wheelbase: wheelbase(m, 2.66),
-        track: 1.48,
-    }
-}
-
 /// The weighting hook weights exactly the outputs it names (every other output has no a_w) and
 /// leaves the unweighted values as they are; the coherence hook scales the slope PSD of the roll
 /// models by (1 − γ).
@@ -144,7 +129,7 @@ fn road_c(m: &Model, speed: f64) -> RoadCase {
 fn hooks() {
     use ride_comfort::analysis::iso::assigned_weighting;
     let m = model("HalfCarPitch4DOF", &[]);
-    let case = road_c(&m, 25.0);
+    let case = class_c(&m, 25.0, TRACK);
     let hooks = Hooks {
         weighting: Some(&assigned_weighting),
         ..Hooks::default()
@@ -171,7 +156,7 @@ fn hooks() {
         );
     }
     let roll = model("Roll1DOF", &[]);
-    let case = road_c(&roll, 25.0);
+    let case = class_c(&roll, 25.0, TRACK);
     let half = |_n: f64| 0.5;
     let with = rms(
         &roll,
@@ -202,7 +187,7 @@ fn hooks() {
 #[test]
 fn integration_accuracy() {
     for m in every_model() {
-        let case = road_c(&m, 30.0);
+        let case = class_c(&m, 30.0, TRACK);
         let a = rms(&m, &case, &Hooks::default(), RELATIVE_TOLERANCE).unwrap();
         let b = rms(&m, &case, &Hooks::default(), RELATIVE_TOLERANCE / 100.0).unwrap();
         assert!(a.converged && b.converged, "{}", m.id);
@@ -284,7 +269,7 @@ fn comfort_minimum_lies_below_the_optimum_damping() {
             without.push(id);
             continue;
         };
-        let (comfort, holding) = minimising_scales(&m, &road_c(&m, 20.0));
+        let (comfort, holding) = minimising_scales(&m, &class_c(&m, 20.0, TRACK));
         println!(
             "{id}: comfort minimum x{comfort:.3}, optimum x{optimum:.3}, road holding minimum x{holding:.3}"
         );
