@@ -164,3 +164,27 @@ class RecordingSlave(Slave):
     def __init__(self, model_identifier, instance_name="instance", directory=None):
         self.log = LogRecorder()
         super().__init__(model_identifier, instance_name, directory, callbacks=self.log.callbacks)
+
+    def initialization_errors(self):
+        """Enters initialization mode, checks that fmi2ExitInitializationMode fails, frees the
+        instance and returns the errors it logged, joined by spaces."""
+        self.fmu.enterInitializationMode()
+        with pytest.raises(Exception):
+            self.fmu.exitInitializationMode()
+        errors = " ".join(self.log.errors())
+        self.fmu.freeInstance()
+        return errors
+
+
+def directional_derivatives(s, inputs):
+    """(output name, input name, derivative, declared) for every Real output of Slave `s` and
+    every name of `inputs`: fmi2GetDirectionalDerivative of the output with respect to the input
+    and whether ModelStructure declares that dependency."""
+    for out in s.md.outputs:
+        if out.variable.type != "Real":
+            continue  # fmi2GetDirectionalDerivative is defined for Real variables only
+        declared = {d.name for d in (out.dependencies or [])}
+        for name in inputs:
+            d = s.fmu.getDirectionalDerivative([out.variable.valueReference], [s.vr[name]],
+                                               [1.0])[0]
+            yield out.variable.name, name, d, name in declared

@@ -10,7 +10,7 @@ import pytest
 from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 
-from conftest import Slave, fmu_path
+from conftest import Slave, directional_derivatives, fmu_path
 
 V = 100 / 3.6  # Examples 26.8-26.10: 100 km/h
 A, B = 1.064, 1.596  # Example 26.7
@@ -435,17 +435,11 @@ def test_declared_dependencies_are_exact(ident, params):
     dependency (besides the nonlinear variant's STICK_FEEDTHROUGH, declared and 0 here)."""
     s = Slave(ident).initialize(parameters=fmu_parameters(params))
     try:
-        for out in s.md.outputs:
-            if out.variable.type != "Real":
-                continue  # fmi2GetDirectionalDerivative is defined for Real variables only
-            declared = {d.name for d in (out.dependencies or [])}
-            for name in INPUTS:
-                d = s.fmu.getDirectionalDerivative([out.variable.valueReference],
-                                                   [s.vr[name]], [1.0])[0]
-                if ident == "HalfCarPitch4DOF" and (out.variable.name, name) in STICK_FEEDTHROUGH:
-                    assert name in declared and d == 0.0, (out.variable.name, name, d)
-                    continue
-                assert (d != 0.0) == (name in declared), (out.variable.name, name, d)
+        for out, name, d, declared in directional_derivatives(s, INPUTS):
+            if ident == "HalfCarPitch4DOF" and (out, name) in STICK_FEEDTHROUGH:
+                assert declared and d == 0.0, (out, name, d)
+                continue
+            assert (d != 0.0) == declared, (out, name, d)
     finally:
         s.close()
 

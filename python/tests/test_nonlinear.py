@@ -211,13 +211,9 @@ def test_bad_damper_table_is_refused_at_initialization(tmp_path, case):
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.setInteger([s.vr["damper.kind"]], [3])
     s.fmu.setString([s.vr["damper.table"]], [str(path)])
-    s.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        s.fmu.exitInitializationMode()
-    errors = " ".join(s.log.errors())
+    errors = s.initialization_errors()
     for text in expected:
         assert text in errors, errors
-    s.fmu.freeInstance()
 
 
 TABLE = ROOT / "fmus" / "QuarterCar1DOF" / "resources" / "example_damper.csv"

@@ -11,7 +11,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from conftest import RecordingSlave, Slave
+from conftest import RecordingSlave, Slave, directional_derivatives
 
 # Example 26.10 (the FMU's defaults): body, axles (front, rear), per-tire P.
 MS, JY, A, B = 1080.0, 1480.0, 1.064, 1.596
@@ -345,13 +345,9 @@ def test_missing_front_damper_table_is_refused(tmp_path, case):
         path = str(tmp_path / "no_such_damper.csv")
         s.fmu.setString([s.vr["damper.front.table"]], [path])
         expected = [path]
-    s.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        s.fmu.exitInitializationMode()
-    errors = " ".join(s.log.errors())
+    errors = s.initialization_errors()
     for text in expected:
         assert text in errors, errors
-    s.fmu.freeInstance()
 
 
 def test_table_damper_on_the_rear_axle_runs(tmp_path):
@@ -396,15 +392,9 @@ def test_declared_dependencies_cover_the_sticking_car():
     s.fmu.exitInitializationMode()
     try:
         assert s.get("friction.front.sticking", "friction.rear.sticking") == [1.0, 1.0]
-        for out in s.md.outputs:
-            if out.variable.type != "Real":
-                continue  # fmi2GetDirectionalDerivative is defined for Real variables only
-            declared = {d.name for d in (out.dependencies or [])}
-            for name in INPUTS:
-                d = s.fmu.getDirectionalDerivative([out.variable.valueReference],
-                                                   [s.vr[name]], [1.0])[0]
-                if d != 0.0:
-                    assert name in declared, (out.variable.name, name, d)
+        for out, name, d, declared in directional_derivatives(s, INPUTS):
+            if d != 0.0:
+                assert declared, (out, name, d)
     finally:
         s.close()
 
@@ -416,9 +406,5 @@ def test_axle_element_errors_name_the_axle_variable():
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.setInteger([s.vr["damper.rear.kind"]], [2])
     s.set_named({"rear.damping_coefficient": 500.0, "damper.rear.linear_deviation": 350.0})
-    s.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        s.fmu.exitInitializationMode()
-    errors = " ".join(s.log.errors())
+    errors = s.initialization_errors()
     assert "rear.damping_coefficient" in errors and "damper.rear.linear_deviation" in errors, errors
-    s.fmu.freeInstance()
