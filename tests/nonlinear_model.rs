@@ -295,6 +295,16 @@ fn lift_off_flight_and_landing() {
     }
 }
 
+/// `smooth` (value, slope) as a master sends it: sampled every `piece` [s], linear in between.
+fn in_pieces(smooth: impl Fn(f64) -> (f64, f64), piece: f64) -> impl Fn(f64) -> (f64, f64) {
+    move |t: f64| {
+        let t0 = (t / piece + 1e-9).floor() * piece;
+        let (a, b) = (smooth(t0).0, smooth(t0 + piece).0);
+        let s = (b - a) / piece;
+        (a + s * (t - t0), s)
+    }
+}
+
 /// Tightening the tolerance 100x changes the bumpy ride with every element by less than the
 /// looser tolerance (relative to the motion), and communication steps of 1 ms instead of 10 ms
 /// over the same road (piecewise linear with 10 ms pieces, as a master would send it) change
@@ -309,14 +319,7 @@ fn convergence_in_tolerance_and_communication_step() {
         rebound: None,
     };
     let car = two_dof(Damper::Bilinear { c: 1500.0, mu: 0.3 }, 50.0, stops, true);
-    let smooth = bump(0.08, 0.5, 15.0);
-    let piece = 1e-2;
-    let road = move |t: f64| {
-        let t0 = (t / piece + 1e-9).floor() * piece;
-        let (a, b) = (smooth(t0).0, smooth(t0 + piece).0);
-        let s = (b - a) / piece;
-        (a + s * (t - t0), s)
-    };
+    let road = in_pieces(bump(0.08, 0.5, 15.0), 1e-2);
     let end = |rtol: f64, dt: f64| {
         let steps = (0.6 / dt).round() as usize;
         let (mut run, events) = simulate(&car, [0.01, 0.0], [0.0; 2], &road, dt, steps, rtol);
@@ -376,14 +379,7 @@ fn damper_kinks_are_events_and_the_result_is_step_independent() {
         b: 350.0,
         v_b: 0.1,
     };
-    let smooth = bump(0.1, 0.5, 15.0);
-    let piece = 1e-2;
-    let road = move |t: f64| {
-        let t0 = (t / piece + 1e-9).floor() * piece;
-        let (a, b) = (smooth(t0).0, smooth(t0 + piece).0);
-        let s = (b - a) / piece;
-        (a + s * (t - t0), s)
-    };
+    let road = in_pieces(bump(0.1, 0.5, 15.0), 1e-2);
     for damper in [Damper::Table(DamperTable::parse(table).unwrap()), figure_41] {
         let kinks: Vec<f64> = (0..damper.kinks()).map(|j| damper.kink(j)).collect();
         for car in [
