@@ -137,12 +137,17 @@ fn set_checked<S: Slave, T: Copy>(
     values: &[T],
     convert: impl Fn(T) -> f64 + Copy,
 ) -> Outcome {
-    if check_writes(inst, kind, vrs, values, convert)? {
-        return set_carefully(inst, kind, vrs, values, convert);
+    let writes: Vec<(fmi2ValueReference, f64)> = vrs
+        .iter()
+        .zip(values)
+        .map(|(vr, value)| (*vr, convert(*value)))
+        .collect();
+    if check_writes(inst, kind, &writes)? {
+        return set_carefully(inst, kind, &writes);
     }
-    for (vr, value) in vrs.iter().zip(values) {
+    for (vr, value) in &writes {
         let (slot, _) = inst.variable(*vr, kind)?;
-        let retune = inst.write(slot, convert(*value));
+        let retune = inst.write(slot, *value);
         debug_assert!(!retune, "an input needs no retuning");
     }
     Ok(Status::Ok)
@@ -153,20 +158,18 @@ fn set_checked<S: Slave, T: Copy>(
 /// to put back first.
 #[cold]
 #[inline(never)]
-fn set_carefully<S: Slave, T: Copy>(
+fn set_carefully<S: Slave>(
     inst: &mut Instance<S>,
     kind: Kind,
-    vrs: &[fmi2ValueReference],
-    values: &[T],
-    convert: impl Fn(T) -> f64 + Copy,
+    writes: &[(fmi2ValueReference, f64)],
 ) -> Outcome {
-    let huge = values.iter().any(|v| convert(*v).abs() > HUGE_INPUT);
+    let huge = writes.iter().any(|(_, v)| v.abs() > HUGE_INPUT);
     let previous = inst.values.clone();
     let derivatives = huge.then(|| inst.derivatives.clone());
     let mut retune = false;
-    for (vr, value) in vrs.iter().zip(values) {
+    for (vr, value) in writes {
         let (slot, _) = inst.variable(*vr, kind)?;
-        retune |= inst.write(slot, convert(*value));
+        retune |= inst.write(slot, *value);
     }
     if retune {
         inst.retune(previous.clone())?;
@@ -183,17 +186,14 @@ pub const HUGE_INPUT: f64 = 1e100;
 /// Checks every value; true if one of them is not an input (a parameter or start value) or is
 /// huge (above [`HUGE_INPUT`]).
 #[inline]
-fn check_writes<S: Slave, T: Copy>(
+fn check_writes<S: Slave>(
     inst: &Instance<S>,
     kind: Kind,
-    vrs: &[fmi2ValueReference],
-    values: &[T],
-    convert: impl Fn(T) -> f64 + Copy,
+    writes: &[(fmi2ValueReference, f64)],
 ) -> Outcome<bool> {
     let mut careful = false;
-    for (vr, value) in vrs.iter().zip(values) {
-        let (slot, v) = inst.variable(*vr, kind)?;
-        let value = convert(*value);
+    for &(vr, value) in writes {
+        let (slot, v) = inst.variable(vr, kind)?;
         inst.check_write(slot, value)?;
         careful |= v.causality != Causality::Input || value.abs() > HUGE_INPUT;
     }
