@@ -7,9 +7,9 @@ use super::comfort_outputs::half_car_comfort;
 use super::either_slave::Choice;
 use super::half_car_pitch_4dof::{axle_loads, linear_car, HalfCarPitch4DofFmu};
 use super::linear_slave::LinearBinding;
-use super::nonlinear_elements::Elements;
+use super::nonlinear_elements::{with_comfort, Elements};
 use super::ode_slave::{OdeBinding, OdeSetup};
-use crate::comfort::{ComfortOutput, WithComfort};
+use crate::comfort::WithComfort;
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
@@ -157,25 +157,15 @@ impl OdeBinding for HalfCarPitch4DofNonlinear {
             loads,
             [O::Deflection(0), O::Deflection(1)],
         );
-        let model = WithComfort::new(car, &spec);
-        let x0 = model.initial_state(&x0, &road);
-        let mut setup = OdeSetup::new(model, x0);
-        for (vr, o) in outputs(
+        let outputs = outputs(
             linear.body.front_distance,
             linear.body.rear_distance,
             p.seat_position,
-        ) {
-            setup = setup.output(vr, ComfortOutput::Model(o));
-        }
-        for (vr, k, figure) in &spec.figures {
-            setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
-        }
+        );
         // The calculated parameters are the linear car's (modes, Olley's criteria).
         let linear_setup = HalfCarPitch4DofFmu::build(v)?;
-        for (vr, value) in linear_setup.calculated_values() {
-            setup = setup.calculated(*vr, *value);
-        }
-        Ok(setup)
+        let calculated = linear_setup.calculated_values();
+        Ok(with_comfort(car, &x0, &road, &spec, &outputs, calculated))
     }
 }
 

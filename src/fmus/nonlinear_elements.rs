@@ -1,8 +1,12 @@
 //! The nonlinear elements of one suspension (section 26.7: damper kinds, end stops, Coulomb
 //! friction) from the parameters the nonlinear bindings declare, shared by the quarter cars
-//! (`quarter_car_nonlinear`) and the half car (`half_car_pitch_4dof_nonlinear`).
+//! (`quarter_car_nonlinear`) and the half car (`half_car_pitch_4dof_nonlinear`), and their ODE
+//! setup with the comfort channels ([`with_comfort`]).
 
+use super::ode_slave::OdeSetup;
+use crate::comfort::{ComfortOutput, ComfortSpec, WithComfort};
 use crate::fmi2::slave::Values;
+use crate::integrate::{OdeModel, Road};
 use crate::models::nonlinear::{Coulomb, Damper, DamperTable, Stop, Stops, Suspension};
 
 /// One suspension's nonlinear parameters (read from the generated `Parameters` by the bindings).
@@ -76,4 +80,30 @@ impl Elements {
             },
         })
     }
+}
+
+/// The nonlinear car with the comfort channels of `spec` (issue 10: the filters and
+/// accumulators integrated with the car, `crate::comfort::ode`), its initial state from the car's
+/// `x0`, the outputs of the figures and the linear variant's calculated parameters.
+pub(crate) fn with_comfort<M: OdeModel>(
+    car: M,
+    x0: &[f64],
+    road: &Road,
+    spec: &ComfortSpec<M::Output>,
+    outputs: &[(u32, M::Output)],
+    calculated: &[(u32, f64)],
+) -> OdeSetup<WithComfort<M>> {
+    let model = WithComfort::new(car, spec);
+    let x0 = model.initial_state(x0, road);
+    let mut setup = OdeSetup::new(model, x0);
+    for (vr, o) in outputs {
+        setup = setup.output(*vr, ComfortOutput::Model(*o));
+    }
+    for (vr, k, figure) in &spec.figures {
+        setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
+    }
+    for (vr, value) in calculated {
+        setup = setup.calculated(*vr, *value);
+    }
+    setup
 }

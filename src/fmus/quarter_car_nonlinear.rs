@@ -9,13 +9,13 @@
 use super::comfort_outputs::quarter_car_comfort;
 use super::either_slave::Choice;
 use super::linear_slave::LinearBinding;
-use super::nonlinear_elements::Elements;
+use super::nonlinear_elements::{with_comfort, Elements};
 use super::ode_slave::{OdeBinding, OdeSetup};
 use super::quarter_car_1dof::QuarterCar1DofFmu;
 use super::quarter_car_2dof::QuarterCar2DofFmu;
 use super::static_load::{PlusStatic, StaticLoads};
 use super::LinearSlave;
-use crate::comfort::{ComfortOutput, ComfortSpec, WithComfort};
+use crate::comfort::WithComfort;
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::integrate::Road;
@@ -80,32 +80,6 @@ macro_rules! common_outputs {
             ($vr::TIRE_TOTAL_FORCE, O::TireTotalForce($load)),
         ]
     };
-}
-
-/// The nonlinear car with the comfort channels of `spec` (issue 10: the filters and
-/// accumulators integrated with the car, `crate::comfort::ode`), its initial state from the car's
-/// `x0`, the outputs of the figures and the linear variant's calculated parameters.
-fn with_comfort(
-    car: NonlinearQuarterCar,
-    x0: &[f64],
-    road: &Road,
-    spec: &ComfortSpec<O>,
-    outputs: &[(u32, O)],
-    calculated: &[(u32, f64)],
-) -> OdeSetup<WithComfort<NonlinearQuarterCar>> {
-    let model = WithComfort::new(car, spec);
-    let x0 = model.initial_state(x0, road);
-    let mut setup = OdeSetup::new(model, x0);
-    for (vr, o) in outputs {
-        setup = setup.output(*vr, ComfortOutput::Model(*o));
-    }
-    for (vr, k, figure) in &spec.figures {
-        setup = setup.output(*vr, ComfortOutput::Figure(*k, *figure));
-    }
-    for (vr, value) in calculated {
-        setup = setup.calculated(*vr, *value);
-    }
-    setup
 }
 
 pub mod one_dof {
