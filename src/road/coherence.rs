@@ -22,7 +22,7 @@ pub fn isotropic(w: f64, n: f64, track: f64) -> f64 {
         return 0.0;
     }
     let nu = (w / 2.0).max(0.05);
-    let value = 2f64.powf(1.0 - nu) * z.powf(nu) * bessel_k(nu, z) / libm::tgamma(nu);
+    let value = libm::pow(2f64, 1.0 - nu) * libm::pow(z, nu) * bessel_k(nu, z) / libm::tgamma(nu);
     value.clamp(0.0, 1.0)
 }
 

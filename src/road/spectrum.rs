@@ -140,10 +140,10 @@ impl RoadSpectrum {
     /// S̄(n) [m²/(cycles/m)] at spatial frequency `n` [cycles/m] (Eq. 26.1).
     pub fn spatial_psd(&self, n: f64) -> f64 {
         if n <= self.break_frequency {
-            self.coefficient * n.powf(-self.exponent)
+            self.coefficient * libm::pow(n, -self.exponent)
         } else {
-            let at_break = self.coefficient * self.break_frequency.powf(-self.exponent);
-            at_break * (n / self.break_frequency).powf(-self.high_exponent)
+            let at_break = self.coefficient * libm::pow(self.break_frequency, -self.exponent);
+            at_break * libm::pow(n / self.break_frequency, -self.high_exponent)
         }
     }
 
@@ -165,8 +165,8 @@ impl RoadSpectrum {
         let nb = self.break_frequency;
         let low = power_integral(self.coefficient, self.exponent, n1, n2.min(nb));
         let high = if n2 > nb {
-            let at_break = self.coefficient * nb.powf(-self.exponent);
-            let c = at_break * nb.powf(self.high_exponent);
+            let at_break = self.coefficient * libm::pow(nb, -self.exponent);
+            let c = at_break * libm::pow(nb, self.high_exponent);
             power_integral(c, self.high_exponent, n1.max(nb), n2)
         } else {
             0.0
@@ -181,9 +181,9 @@ fn power_integral(c: f64, w: f64, a: f64, b: f64) -> f64 {
         return 0.0;
     }
     if (w - 1.0).abs() < 1e-12 {
-        c * (b / a).ln()
+        c * libm::log(b / a)
     } else {
-        c * (b.powf(1.0 - w) - a.powf(1.0 - w)) / (1.0 - w)
+        c * (libm::pow(b, 1.0 - w) - libm::pow(a, 1.0 - w)) / (1.0 - w)
     }
 }
 
