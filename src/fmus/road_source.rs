@@ -174,18 +174,27 @@ impl BuiltIn {
         self.current = current;
     }
 
-    /// Copies `inputs` into the scratch with the road inputs on the lines `lines`
-    /// (value, slope); the rate inputs hold the slopes.
-    fn patch(&self, inputs: &Inputs, lines: &[(f64, f64)]) {
-        let mut scratch = self.scratch.borrow_mut();
-        let (values, derivatives) = &mut *scratch;
-        values.copy_from_slice(inputs.values);
-        derivatives.copy_from_slice(inputs.derivatives);
-        for (&(h, rate, _), &(value, slope)) in self.slots.iter().zip(lines) {
-            values[h] = value;
-            values[rate] = slope;
-            derivatives[h] = Some(slope);
+    /// Runs `f` on `inputs` with the road inputs on the lines `lines` (value, slope; the rate
+    /// inputs hold the slopes), copied into the scratch.
+    fn patched<T>(&self, inputs: &Inputs, lines: &[(f64, f64)], f: impl FnOnce(&Inputs) -> T) -> T {
+        {
+            let mut scratch = self.scratch.borrow_mut();
+            let (values, derivatives) = &mut *scratch;
+            values.copy_from_slice(inputs.values);
+            derivatives.copy_from_slice(inputs.derivatives);
+            for (&(h, rate, _), &(value, slope)) in self.slots.iter().zip(lines) {
+                values[h] = value;
+                values[rate] = slope;
+                derivatives[h] = Some(slope);
+            }
         }
+        let scratch = self.scratch.borrow();
+        f(&Inputs {
+            description: inputs.description,
+            values: &scratch.0,
+            derivatives: &scratch.1,
+            rate_of: inputs.rate_of,
+        })
     }
 
     /// Number of substeps for a step of `dt`.
@@ -208,15 +217,7 @@ impl<S: Slave, G: RoadGeometry> RoadSourced<S, G> {
         let Some(road) = &self.road else {
             return f(&self.inner, inputs);
         };
-        road.patch(inputs, &road.current);
-        let scratch = road.scratch.borrow();
-        let patched = Inputs {
-            description: inputs.description,
-            values: &scratch.0,
-            derivatives: &scratch.1,
-            rate_of: inputs.rate_of,
-        };
-        f(&self.inner, &patched)
+        road.patched(inputs, &road.current, |patched| f(&self.inner, patched))
     }
 
     /// Whether `known` is a road input the built-in road overrides.
@@ -239,18 +240,8 @@ impl<S: Slave, G: RoadGeometry> RoadSourced<S, G> {
             for k in 0..count {
                 lines[k].1 = (next[k].0 - lines[k].0) / h;
             }
-            road.patch(inputs, &lines);
-            let result = {
-                let scratch = road.scratch.borrow();
-                let patched = Inputs {
-                    description: inputs.description,
-                    values: &scratch.0,
-                    derivatives: &scratch.1,
-                    rate_of: inputs.rate_of,
-                };
-                self.inner.step(h, &patched)
-            };
-            result?;
+            let inner = &mut self.inner;
+            road.patched(inputs, &lines, |patched| inner.step(h, patched))?;
             lines = next;
         }
         road.drive.distance = start + speed * dt;

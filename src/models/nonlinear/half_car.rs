@@ -224,6 +224,11 @@ impl NonlinearHalfCar {
         t.force(self.in_contact(j, x), k.tire_d, k.tire_v)
     }
 
+    /// G = C M^-1 C^T of both axles' suspension coordinates (the entries of `inverse_mass`).
+    fn inverse_mass_matrix(&self) -> Matrix2<f64> {
+        Matrix2::from_fn(|i, j| self.inverse_mass(i, j))
+    }
+
     /// G_ij = delta_ij / m_i + 1/m_s + x_i x_j / J (module documentation).
     fn inverse_mass(&self, i: usize, j: usize) -> f64 {
         let own = if i == j {
@@ -250,13 +255,10 @@ impl NonlinearHalfCar {
         match stick {
             [false, false] => {}
             [true, true] => {
-                let g = Matrix2::new(
-                    self.inverse_mass(0, 0),
-                    self.inverse_mass(0, 1),
-                    self.inverse_mass(1, 0),
-                    self.inverse_mass(1, 1),
-                );
-                let f = g.lu().solve(&Vector2::new(rhs(0), rhs(1)));
+                let f = self
+                    .inverse_mass_matrix()
+                    .lu()
+                    .solve(&Vector2::new(rhs(0), rhs(1)));
                 let f = f.unwrap_or_default();
                 suspension = [f[0], f[1]];
             }
@@ -330,13 +332,10 @@ impl NonlinearHalfCar {
         let lambda = match stick {
             [false, false] => return,
             [true, true] => {
-                let g = Matrix2::new(
-                    self.inverse_mass(0, 0),
-                    self.inverse_mass(0, 1),
-                    self.inverse_mass(1, 0),
-                    self.inverse_mass(1, 1),
-                );
-                let l = g.lu().solve(&Vector2::new(k[0].v, k[1].v));
+                let l = self
+                    .inverse_mass_matrix()
+                    .lu()
+                    .solve(&Vector2::new(k[0].v, k[1].v));
                 let l = l.unwrap_or_default();
                 [l[0], l[1]]
             }
