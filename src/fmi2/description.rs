@@ -179,6 +179,15 @@ impl ModelDescription {
         !self.boolean_outputs.is_empty() && vrs.iter().any(|vr| self.boolean_outputs.contains(vr))
     }
 
+    /// Slots below this hold every Real input: the layer keeps input derivatives
+    /// (fmi2SetRealInputDerivatives) for these slots only, not one per variable (issue 13).
+    pub fn input_slots(&self) -> usize {
+        self.variables
+            .iter()
+            .rposition(|v| v.causality == Causality::Input && v.kind == Kind::Real)
+            .map_or(0, |slot| slot + 1)
+    }
+
     /// Start values of every variable, by slot (NaN where no start value is defined).
     pub fn start_values(&self) -> Vec<f64> {
         self.variables

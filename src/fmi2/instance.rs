@@ -114,7 +114,8 @@ pub struct Instance<S: Slave> {
     pub last_step_status: Status,
     /// Values by slot: parameters, inputs, start values, calculated parameters.
     pub values: Vec<f64>,
-    /// Input derivatives set by fmi2SetRealInputDerivatives, by slot.
+    /// Input derivatives set by fmi2SetRealInputDerivatives, by slot, for the slots of the
+    /// inputs only (`ModelDescription::input_slots`).
     pub derivatives: Vec<Option<f64>>,
     /// The model, configured from `values`; `None` until needed or after a parameter change.
     pub slave: Option<S>,
@@ -269,7 +270,7 @@ impl<S: Slave> Instance<S> {
             time: 0.0,
             last_step_status: Status::Ok,
             values: description.start_values(),
-            derivatives: vec![None; description.variables.len()],
+            derivatives: vec![None; description.input_slots()],
             slave: None,
             snapshots: HashMap::new(),
             before_step: Vec::new(),
@@ -405,7 +406,7 @@ impl<S: Slave> Instance<S> {
         let v = &S::description().variables[slot];
         self.values[slot] = value;
         if v.causality == Causality::Input {
-            self.derivatives[slot] = None;
+            self.clear_derivative(slot);
             false
         } else if self.phase == Phase::StepComplete {
             true
@@ -420,7 +421,15 @@ impl<S: Slave> Instance<S> {
     #[inline(always)]
     pub fn write_input(&mut self, slot: usize, value: f64) {
         self.values[slot] = value;
-        self.derivatives[slot] = None;
+        self.clear_derivative(slot);
+    }
+
+    /// The input in `slot` has no derivative set any more.
+    #[inline(always)]
+    fn clear_derivative(&mut self, slot: usize) {
+        if let Some(derivative) = self.derivatives.get_mut(slot) {
+            *derivative = None;
+        }
     }
 
     /// Tunable parameters changed during the simulation: rebuilds the slave from the current
@@ -477,7 +486,7 @@ impl<S: Slave> Instance<S> {
     fn move_inputs(&mut self, dt: f64) -> Result<(), String> {
         let (values, derivatives) = (&self.values, &self.derivatives);
         for (moved, &(slot, rate)) in self.moved.iter_mut().zip(&self.lines) {
-            let slope = match (derivatives[slot], rate) {
+            let slope = match (derivatives.get(slot).copied().flatten(), rate) {
                 (Some(derivative), _) => derivative,
                 (None, Some(rate)) => values[rate],
                 (None, None) => {
@@ -578,7 +587,7 @@ impl<S: Slave> Instance<S> {
         self.time = 0.0;
         self.last_step_status = Status::Ok;
         self.values = description.start_values();
-        self.derivatives = vec![None; description.variables.len()];
+        self.derivatives = vec![None; description.input_slots()];
         self.slave = None;
         self.strings = super::strings::Strings::new(description);
     }

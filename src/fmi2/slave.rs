@@ -80,11 +80,19 @@ pub struct LineSlots {
 pub struct Inputs<'a> {
     pub(crate) description: &'static ModelDescription,
     pub(crate) values: &'a [f64],
+    /// Input derivatives by slot, for the slots below `ModelDescription::input_slots` (a
+    /// slot beyond has none).
     pub(crate) derivatives: &'a [Option<f64>],
     pub(crate) rate_of: &'static [(u32, u32)],
 }
 
 impl Inputs<'_> {
+    /// The derivative the master set for the input in `slot`, if any.
+    #[inline(always)]
+    pub fn derivative(&self, slot: usize) -> Option<f64> {
+        self.derivatives.get(slot).copied().flatten()
+    }
+
     #[inline]
     fn slot(&self, vr: u32) -> usize {
         self.description
@@ -115,7 +123,7 @@ impl Inputs<'_> {
     /// `slots` names one of the pairs in `rate_of`.
     #[inline]
     pub fn line_at(&self, slots: LineSlots) -> (f64, f64) {
-        let slope = match self.derivatives[slots.value] {
+        let slope = match self.derivative(slots.value) {
             Some(d) => d,
             None => self.values[slots.rate],
         };
@@ -126,7 +134,7 @@ impl Inputs<'_> {
     #[inline]
     pub fn line(&self, vr: u32) -> (f64, f64) {
         let slot = self.slot(vr);
-        let slope = match self.derivatives[slot] {
+        let slope = match self.derivative(slot) {
             Some(d) => d,
             None => self.rate_input(vr).map_or(0.0, |r| self.value(r)),
         };
@@ -136,7 +144,7 @@ impl Inputs<'_> {
     /// d slope(value_vr) / d input(known_vr): 1 when `known_vr` is the rate input that
     /// currently defines the slope of `value_vr`, else 0.
     pub fn slope_sensitivity(&self, value_vr: u32, known_vr: u32) -> f64 {
-        let uses_rate = self.derivatives[self.slot(value_vr)].is_none();
+        let uses_rate = self.derivative(self.slot(value_vr)).is_none();
         if uses_rate && self.rate_input(value_vr) == Some(known_vr) {
             1.0
         } else {

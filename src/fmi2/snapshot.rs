@@ -14,7 +14,8 @@ use super::slave::Slave;
 use super::types::Status;
 
 const MAGIC: &[u8; 8] = b"RCFMUST\0";
-const VERSION: u32 = 2;
+/// 3: input derivatives for the input slots only (2: one per variable).
+const VERSION: u32 = 3;
 
 /// Everything that defines an instance's state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -101,7 +102,7 @@ impl Snapshot {
         if self.guid != description.guid {
             return Err("it belongs to another model (GUID differs)".into());
         }
-        if self.values.len() != n || self.derivatives.len() != n {
+        if self.values.len() != n || self.derivatives.len() != description.input_slots() {
             return Err("wrong number of variables".into());
         }
         let same_strings = self.strings.len() == description.string_starts.len()

@@ -142,7 +142,7 @@ impl BuiltIn {
             substep,
             slots,
             current: [(0.0, 0.0); MAX_LINES],
-            scratch: RefCell::new((v.values.to_vec(), vec![None; v.values.len()])),
+            scratch: RefCell::new((v.values.to_vec(), vec![None; v.description.input_slots()])),
         })
     }
 
@@ -181,7 +181,9 @@ impl BuiltIn {
             let mut scratch = self.scratch.borrow_mut();
             let (values, derivatives) = &mut *scratch;
             values.copy_from_slice(inputs.values);
-            derivatives.copy_from_slice(inputs.derivatives);
+            for (slot, derivative) in derivatives.iter_mut().enumerate() {
+                *derivative = inputs.derivative(slot);
+            }
             for (&(h, rate, _), &(value, slope)) in self.slots.iter().zip(lines) {
                 values[h] = value;
                 values[rate] = slope;
