@@ -1,7 +1,7 @@
 //! fmi2Get/Set Real, Integer, Boolean, String.
 
 use super::description::{Causality, Kind};
-use super::guard::{call, slice, slice_mut, text};
+use super::guard::{self, call, slice, slice_mut, text};
 use super::instance::{error, Instance, Outcome};
 use super::phase;
 use super::slave::Slave;
@@ -72,7 +72,9 @@ fn log_results<S: Slave, T: std::fmt::Display>(inst: &mut Instance<S>, out: &[T]
     }
 }
 
-/// Checks every value first, then writes them all: a refused call changes nothing.
+/// Checks every value first, then writes them all: a refused call changes nothing. Out of
+/// line: the fast lanes' callers keep a small frame.
+#[inline(never)]
 unsafe fn set<S: Slave, T: Copy + std::fmt::Display>(
     c: fmi2Component,
     function: &str,
@@ -220,6 +222,55 @@ pub unsafe fn get_real<S: Slave>(
     n: usize,
     value: *mut fmi2Real,
 ) -> Status {
+    // SAFETY: `c` is looked up in the registry by `fast` and `call`; the pointer arguments are
+    // the master's, valid as the FMI standard requires of them (this function's contract).
+    unsafe {
+        let lane = |inst: &mut Instance<S>| {
+            if value.is_null() {
+                return None;
+            }
+            let vrs = raw_slice(vr, n)?;
+            // SAFETY: non-NULL, and `n` writable elements by the FMI contract.
+            let out = std::slice::from_raw_parts_mut(value, n);
+            get_real_lane(inst, vrs, out)
+        };
+        if let Some(status) = guard::fast::<S, _>(c, lane) {
+            return status;
+        }
+        get_real_full::<S>(c, vr, n, value)
+    }
+}
+
+/// fmi2GetReal's fast lane (`guard::fast`): Real outputs and locals of a configured slave in a
+/// readable state, every value finite. Anything else declines (the full path then reports it).
+#[inline(always)]
+fn get_real_lane<S: Slave>(inst: &Instance<S>, vrs: &[u32], out: &mut [f64]) -> Option<Status> {
+    let description = S::description();
+    let computed = |vr: &u32| {
+        description
+            .access(*vr)
+            .is_some_and(|a| a.computed && a.kind == Some(Kind::Real))
+    };
+    if !(inst.phase.is_in(phase::READABLE) && vrs.iter().all(computed)) {
+        return None;
+    }
+    let slave = inst.slave.as_ref()?;
+    let inputs = inst.inputs();
+    let evaluated = guard::contained(|| slave.evaluate_into(vrs, &inputs, out))?;
+    (evaluated && out.iter().all(|y| y.is_finite())).then_some(Status::Ok)
+}
+
+/// fmi2GetReal with every check and message (out of line).
+///
+/// # Safety
+/// As for fmi2GetReal.
+#[inline(never)]
+unsafe fn get_real_full<S: Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> Status {
     // SAFETY: `c` is looked up in the registry by `call`; the pointer arguments are the
     // master's, valid as the FMI standard requires of them (this function's contract), and
     // are checked for NULL before use.
@@ -293,10 +344,48 @@ pub unsafe fn set_real<S: Slave>(
     n: usize,
     value: *const fmi2Real,
 ) -> Status {
-    // SAFETY: `c` is looked up in the registry by `call`; the pointer arguments are the
-    // master's, valid as the FMI standard requires of them (this function's contract), and
+    // SAFETY: `c` is looked up in the registry by `fast` and `call`; the pointer arguments are
+    // the master's, valid as the FMI standard requires of them (this function's contract), and
     // are checked for NULL before use.
-    unsafe { set::<S, f64>(c, "fmi2SetReal", Kind::Real, vr, n, value, |v| v) }
+    unsafe {
+        let lane = |inst: &mut Instance<S>| {
+            let (vrs, values) = (raw_slice(vr, n)?, raw_slice(value, n)?);
+            set_real_lane(inst, vrs, values)
+        };
+        if let Some(status) = guard::fast::<S, _>(c, lane) {
+            return status;
+        }
+        set::<S, f64>(c, "fmi2SetReal", Kind::Real, vr, n, value, |v| v)
+    }
+}
+
+/// A non-empty C array as a slice, `None` for NULL or length 0 (the fast lanes leave those to
+/// the full path and its messages).
+///
+/// # Safety
+/// A non-NULL `ptr` must point to `n` valid elements.
+#[inline(always)]
+unsafe fn raw_slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+    if ptr.is_null() || n == 0 {
+        return None;
+    }
+    // SAFETY: `ptr` is non-NULL and points to `n` elements (this function's contract).
+    Some(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// fmi2SetReal's fast lane (`guard::fast`: panic-free): inputs, each value in its [min, max]
+/// and of ordinary magnitude, in a state that lets inputs be set. Anything else declines.
+#[inline(always)]
+fn set_real_lane<S: Slave>(inst: &mut Instance<S>, vrs: &[u32], values: &[f64]) -> Option<Status> {
+    let plain = plain_input_writes::<S, f64>(Kind::Real, vrs, values, |v| v);
+    if !(plain && inst.phase.is_in(phase::SETTABLE)) {
+        return None;
+    }
+    for (vr, value) in vrs.iter().zip(values) {
+        let slot = S::description().access(*vr)?.slot as usize;
+        inst.write_input_lane(slot, *value);
+    }
+    Some(Status::Ok)
 }
 
 /// # Safety

@@ -51,6 +51,39 @@ pub unsafe fn call<S: Slave>(
     run(instance, function, body)
 }
 
+/// The fast lane of a frequent call (fmi2SetReal, fmi2GetReal, fmi2DoStep in the common case):
+/// runs `lane` on the instance behind `c` without the panic containment and the logging of
+/// [`call`], and returns what it returns. `None` (NULL, a freed or forged pointer, an instance in
+/// the Fatal state, logCalls on, or `lane` declining) means: take the full path through [`call`],
+/// which checks and reports everything again.
+///
+/// `lane` must not panic: it uses no indexing, `unwrap` or other operation that can, only
+/// checked lookups (`get`), comparisons and float arithmetic, and it declines (`None`) before
+/// changing anything whenever a check fails. Model code, which may panic, runs in it only
+/// inside [`contained`].
+///
+/// # Safety
+/// As for [`call`].
+#[inline(always)]
+pub unsafe fn fast<S: Slave, R>(
+    c: fmi2Component,
+    lane: impl FnOnce(&mut Instance<S>) -> Option<R>,
+) -> Option<R> {
+    // SAFETY: exclusivity is this function's contract.
+    let instance = unsafe { instance::<S>(c) }?;
+    if instance.phase == Phase::Fatal || instance.log.wants_calls() {
+        return None;
+    }
+    lane(instance)
+}
+
+/// `body` with a panic contained: `None` if it panicked (the fast lane then declines, and the
+/// full path, which runs the same code, reports the panic).
+#[inline(always)]
+pub fn contained<T>(body: impl FnOnce() -> T) -> Option<T> {
+    catch_unwind(AssertUnwindSafe(body)).ok()
+}
+
 /// Runs `body`, containing panics and reporting refusals (inlined into each FMI function:
 /// its closures then live in registers, not in a frame built for the traced path).
 #[inline(always)]

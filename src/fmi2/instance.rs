@@ -424,6 +424,16 @@ impl<S: Slave> Instance<S> {
         self.clear_derivative(slot);
     }
 
+    /// `write_input` without a bounds check that could panic (the fast lane, `guard::fast`):
+    /// `slot` comes from the generated access table, so it is always in range.
+    #[inline(always)]
+    pub fn write_input_lane(&mut self, slot: usize, value: f64) {
+        if let Some(v) = self.values.get_mut(slot) {
+            *v = value;
+        }
+        self.clear_derivative(slot);
+    }
+
     /// The input in `slot` has no derivative set any more.
     #[inline(always)]
     fn clear_derivative(&mut self, slot: usize) {
@@ -520,7 +530,10 @@ impl<S: Slave> Instance<S> {
     pub fn transaction(&mut self, dt: f64) -> Result<(), String> {
         self.move_inputs(dt)?;
         let slave = self.slave.as_mut().expect("configured before the step");
-        slave.save_state_into(&mut self.before_step);
+        let undoes = slave.undoes_steps();
+        if !undoes {
+            slave.save_state_into(&mut self.before_step);
+        }
         let inputs = Inputs {
             description: S::description(),
             values: &self.values,
@@ -528,24 +541,41 @@ impl<S: Slave> Instance<S> {
             rate_of: S::rate_inputs(),
         };
         if let Err(reason) = slave.step(dt, &inputs) {
-            self.roll_back(false);
+            if !undoes {
+                // (a slave that undoes steps leaves its state unchanged when a step fails)
+                self.roll_back(false, false);
+            }
             return Err(reason);
         }
         self.swap_moved_inputs();
+        if self
+            .slave
+            .as_ref()
+            .is_some_and(S::stepped_outputs_surely_finite)
+        {
+            return Ok(());
+        }
         match self.non_finite_output() {
             None => Ok(()),
             Some(name) => {
-                self.roll_back(true);
+                self.roll_back(true, undoes);
                 Err(format!("output {name} would not be finite"))
             }
         }
     }
 
-    /// Puts the slave's state from before the step back, and the inputs if they had moved.
+    /// Puts the slave's state from before the step back (`undo`: the slave's own undo, else
+    /// the state saved before the step), and the inputs if they had moved.
     #[cold]
-    fn roll_back(&mut self, inputs_moved: bool) {
+    fn roll_back(&mut self, inputs_moved: bool, undo: bool) {
         if inputs_moved {
             self.swap_moved_inputs();
+        }
+        if undo {
+            if let Some(slave) = self.slave.as_mut() {
+                slave.undo_step();
+            }
+            return;
         }
         if let Some(slave) = self.slave.as_mut() {
             // The state was saved from this very slave a moment ago: it fits.

@@ -130,6 +130,18 @@ impl Inputs<'_> {
         (self.values[slots.value], slope)
     }
 
+    /// (value, slope) of the input at `slots` at the end of a step of `dt`: where the layer
+    /// moves the inputs along their lines once the step is taken (`Instance::move_inputs`: a
+    /// value along its derivative or rate input, a rate input along its own derivative or held).
+    #[inline]
+    pub fn line_at_end(&self, slots: LineSlots, dt: f64) -> (f64, f64) {
+        let (value, slope) = self.line_at(slots);
+        let rate = self.values[slots.rate];
+        let rate_end = self.derivative(slots.rate).map_or(rate, |d| rate + d * dt);
+        let slope_end = self.derivative(slots.value).map_or(rate_end, |d| d);
+        (value + slope * dt, slope_end)
+    }
+
     /// (value, slope) of input `vr`: one slot lookup for both.
     #[inline]
     pub fn line(&self, vr: u32) -> (f64, f64) {
@@ -194,6 +206,27 @@ pub trait Slave: Sized + 'static {
 
     /// Advances by `dt` with the inputs given as lines over the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String>;
+
+    /// Whether every Real output and local is certainly finite after the step just taken, with
+    /// the inputs moved along their lines to the step's end: a bound the step formed anyway
+    /// (the layer then skips its own check). `false` means "not shown". Never `true` when one
+    /// of them is not finite.
+    #[inline]
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        false
+    }
+
+    /// Whether this slave can put back the state from before the step just taken
+    /// ([`Slave::undo_step`]): the layer then saves no state for a roll-back before each step.
+    #[inline]
+    fn undoes_steps(&self) -> bool {
+        false
+    }
+
+    /// Puts back the state from before the step just taken (called only right after a
+    /// successful `step`, and only when [`Slave::undoes_steps`]).
+    #[inline]
+    fn undo_step(&mut self) {}
 
     /// `order`-th time derivative of output `vr` at the current time.
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64>;

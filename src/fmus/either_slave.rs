@@ -68,6 +68,18 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
         both!(self, s => s.step(dt, inputs))
     }
 
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        both!(self, s => s.stepped_outputs_surely_finite())
+    }
+
+    fn undoes_steps(&self) -> bool {
+        both!(self, s => s.undoes_steps())
+    }
+
+    fn undo_step(&mut self) {
+        both!(self, s => s.undo_step())
+    }
+
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
         both!(self, s => s.output_derivative(vr, order, inputs))
     }

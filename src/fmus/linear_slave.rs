@@ -113,6 +113,9 @@ pub struct LinearSlave<B: LinearBinding> {
     comfort_figures: Vec<(u32, usize, Figure)>,
     comfort: Option<ComfortRun>,
     x: DVector<f64>,
+    /// Whether the step just taken showed every output finite at its end (the bound of
+    /// `outputs_surely_finite`, formed in `step`).
+    stepped_finite: bool,
     _binding: PhantomData<B>,
 }
 
@@ -432,6 +435,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             comfort_figures: setup.comfort.figures,
             comfort,
             x,
+            stepped_finite: false,
             _binding: PhantomData,
         })
     }
@@ -476,10 +480,36 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         }
         let (h, r) = (&h[..m], &r[..m]);
         // A transaction: the state changes only when the step succeeds.
+        self.stepped_finite = false;
         match &mut self.comfort {
-            None => self.stepper.advance(&mut self.x, h, r, dt),
-            Some(run) => run.advance(&mut self.x, h, r, dt),
+            None => self.stepper.advance(&mut self.x, h, r, dt)?,
+            Some(run) => return run.advance(&mut self.x, h, r, dt),
         }
+        // The outputs' bound at the step's end, with the inputs where the layer moves them.
+        let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
+        let z = self.road[..m].iter().fold(x, |s, slots| {
+            let (h, r) = inputs.line_at_end(*slots, dt);
+            s + h.abs() + r.abs()
+        });
+        self.stepped_finite = z.is_finite() && z * self.output_bound <= FINITE_BOUND;
+        Ok(())
+    }
+
+    #[inline]
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.stepped_finite
+    }
+
+    /// Without the comfort statistics, the exact stepper keeps the state before its step.
+    #[inline]
+    fn undoes_steps(&self) -> bool {
+        self.comfort.is_none()
+    }
+
+    fn undo_step(&mut self) {
+        debug_assert!(self.comfort.is_none(), "undo_step only when undoes_steps");
+        self.stepper.undo(&mut self.x);
+        self.stepped_finite = false;
     }
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {

@@ -314,6 +314,21 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
         }
     }
 
+    /// The wrapped slave's bound, without the built-in road (with it, the outputs see the
+    /// road's exact values, not the inputs' lines).
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.road.is_none() && self.inner.stepped_outputs_surely_finite()
+    }
+
+    /// Without the built-in road only (with it, the travelled distance is state too).
+    fn undoes_steps(&self) -> bool {
+        self.road.is_none() && self.inner.undoes_steps()
+    }
+
+    fn undo_step(&mut self) {
+        self.inner.undo_step()
+    }
+
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
         self.with_road(inputs, |s, i| s.output_derivative(vr, order, i))
     }

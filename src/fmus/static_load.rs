@@ -87,6 +87,21 @@ impl<S: Slave, L: StaticLoads> Slave for PlusStatic<S, L> {
         self.inner.step(dt, inputs)
     }
 
+    /// A finite output plus a constant below `SAFE_CONSTANT` is finite.
+    #[inline]
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.loads.iter().all(|(_, c)| c.abs() < SAFE_CONSTANT)
+            && self.inner.stepped_outputs_surely_finite()
+    }
+
+    fn undoes_steps(&self) -> bool {
+        self.inner.undoes_steps()
+    }
+
+    fn undo_step(&mut self) {
+        self.inner.undo_step()
+    }
+
     /// A constant has no time derivative.
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
         self.inner.output_derivative(vr, order, inputs)

@@ -264,6 +264,12 @@ impl ExactStepper {
         Ok(())
     }
 
+    /// Puts back into `x` the state from before the last successful [`Self::advance`] of `x`
+    /// (kept in the scratch it swapped with; only right after that advance).
+    pub fn undo(&mut self, x: &mut DVector<f64>) {
+        std::mem::swap(x, &mut self.scratch);
+    }
+
     /// How many step sizes are cached (for tests and benchmarks).
     pub fn cached_step_sizes(&self) -> usize {
         self.cached
