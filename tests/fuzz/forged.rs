@@ -70,7 +70,9 @@ fn forgeries(d: &ModelDescription, genuine: &Snapshot) -> Vec<(String, Snapshot)
             }
             add(format!("{} = {x}", v.name), &|s| s.values[slot] = x);
         }
-        if v.causality != Causality::Input {
+        if slot >= genuine.derivatives.len() {
+            // (input derivatives are kept for the input slots only: no room for one here)
+        } else if v.causality != Causality::Input {
             add(format!("derivative of {}", v.name), &|s| {
                 s.derivatives[slot] = Some(1.0)
             });
@@ -80,6 +82,10 @@ fn forgeries(d: &ModelDescription, genuine: &Snapshot) -> Vec<(String, Snapshot)
             });
         }
     }
+    add("a derivative beyond the input slots".into(), &|s| {
+        s.derivatives.push(Some(1.0))
+    });
+    add("derivatives missing".into(), &|s| s.derivatives.clear());
     add("phase Fatal".into(), &|s| s.phase = Phase::Fatal);
     add("status 1".into(), &|s| s.last_step_status = 1);
     add("status 7".into(), &|s| s.last_step_status = 7);
