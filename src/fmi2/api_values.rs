@@ -377,6 +377,16 @@ unsafe fn raw_slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
 /// and of ordinary magnitude, in a state that lets inputs be set. Anything else declines.
 #[inline(always)]
 fn set_real_lane<S: Slave>(inst: &mut Instance<S>, vrs: &[u32], values: &[f64]) -> Option<Status> {
+    if let ([vr], [value]) = (vrs, values) {
+        // One variable, the commonest call: one table load for the checks and the slot.
+        let access = S::description().access(*vr)?;
+        let plain = access.plain_input_write(Kind::Real, *value, HUGE_INPUT);
+        if !(plain && inst.phase.is_in(phase::SETTABLE)) {
+            return None;
+        }
+        inst.write_input_lane(access.slot as usize, *value);
+        return Some(Status::Ok);
+    }
     let plain = plain_input_writes::<S, f64>(Kind::Real, vrs, values, |v| v);
     if !(plain && inst.phase.is_in(phase::SETTABLE)) {
         return None;

@@ -14,6 +14,7 @@ use super::types::{fmi2Component, fmi2String, Status};
 /// # Safety
 /// No other reference to the instance may be alive while the result is (the FMI standard
 /// forbids concurrent calls on one instance).
+#[inline(always)]
 unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a mut Instance<S>> {
     if !super::registry::is_live(c as usize, S::description().marker) {
         return None;

@@ -102,7 +102,7 @@ pub fn insert(address: usize, marker: u64) {
 }
 
 /// Whether `address` is a live instance of the model with `marker`.
-#[inline]
+#[inline(always)]
 pub fn is_live(address: usize, marker: u64) -> bool {
     if address == 0 {
         return false;

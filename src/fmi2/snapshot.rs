@@ -117,12 +117,11 @@ impl Snapshot {
         self.check_phase()?;
         self.experiment.validate()?;
         self.check_time()?;
-        for (v, (value, derivative)) in description
-            .variables
-            .iter()
-            .zip(self.values.iter().zip(&self.derivatives))
-        {
+        for (v, value) in description.variables.iter().zip(&self.values) {
             check_value(v, *value)?;
+        }
+        // (the derivatives cover the input slots only: their length was checked above)
+        for (v, derivative) in description.variables.iter().zip(&self.derivatives) {
             check_derivative(v, *derivative)?;
         }
         Ok(())
