@@ -256,7 +256,10 @@ fn get_real_lane<S: Slave>(inst: &Instance<S>, vrs: &[u32], out: &mut [f64]) -> 
     }
     let slave = inst.slave.as_ref()?;
     let inputs = inst.inputs();
-    let evaluated = guard::contained(|| slave.evaluate_into(vrs, &inputs, out))?;
+    let evaluated = guard::contained(|| match (vrs, &mut *out) {
+        ([vr], [y]) => slave.evaluate(*vr, &inputs).map(|v| *y = v).is_some(),
+        _ => slave.evaluate_into(vrs, &inputs, out),
+    })?;
     (evaluated && out.iter().all(|y| y.is_finite())).then_some(Status::Ok)
 }
 

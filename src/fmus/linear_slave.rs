@@ -444,10 +444,26 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         self.calculated.clone()
     }
 
+    /// One output: its row against x and the road lines directly (no z gathered), summed in
+    /// the order of z = [x; h; r] like `dot`, so the same bits as `evaluate_into`.
+    #[inline]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
-        let mut out = [0.0];
-        self.evaluate_order(0, &[vr], inputs, &mut out)
-            .then_some(out[0])
+        let Some(row) = self.row(vr, 0) else {
+            let mut out = [0.0];
+            return self
+                .evaluate_order(0, &[vr], inputs, &mut out)
+                .then_some(out[0]);
+        };
+        let (x, m) = (self.x.as_slice(), self.road.len());
+        let (row_x, row_road) = row.split_at(x.len());
+        let mut y = row_x.iter().zip(x).fold(0.0, |s, (a, b)| s + a * b);
+        for (j, slots) in self.road.iter().enumerate() {
+            y += row_road[j] * inputs.line_at(*slots).0;
+        }
+        for (j, slots) in self.road.iter().enumerate() {
+            y += row_road[m + j] * inputs.line_at(*slots).1;
+        }
+        Some(y)
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
