@@ -647,6 +647,42 @@ mod tests {
         }
     }
 
+    /// A step reports the outputs' bound at its end and can be undone: back to the state before
+    /// it bit for bit. An ordinary state is surely finite after the step; a state of 1e306
+    /// (outputs like body.a = -k/m z_s, with k/m of order 1e2, would overflow) is not shown
+    /// finite, so the layer checks every output.
+    #[test]
+    fn a_step_bounds_its_outputs_and_is_undone_bit_for_bit() {
+        let start = DESCRIPTION.start_values();
+        let values = Values {
+            description: &DESCRIPTION,
+            values: &start,
+            strings: &[],
+            resources: None,
+        };
+        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        assert!(slave.undoes_steps());
+        let derivatives = vec![None; DESCRIPTION.input_slots()];
+        let inputs = Inputs {
+            description: &DESCRIPTION,
+            values: &start,
+            derivatives: &derivatives,
+            rate_of: QuarterCar2DofFmu::road(),
+        };
+        for (x0, surely) in [
+            ([0.01, -0.02, 3.0, -0.4], true),
+            ([1e306, 0.0, 0.0, 0.0], false),
+        ] {
+            slave.x.copy_from_slice(&x0);
+            slave.step(1e-3, &inputs).unwrap();
+            assert_ne!(slave.x.as_slice(), &x0, "the step moved the state");
+            assert_eq!(slave.stepped_outputs_surely_finite(), surely, "{x0:?}");
+            slave.undo_step();
+            let bits: Vec<u64> = slave.x.iter().map(|v| v.to_bits()).collect();
+            assert_eq!(bits, x0.map(f64::to_bits), "undone");
+        }
+    }
+
     /// The derivative rows, formed on first use: d/dt body.z = body.v and d/dt body.v = body.a
     /// (the kinematics of the state, Eq. 26.22), d^2/dt^2 body.z = body.a, for a state away
     /// from rest and a moving road; unchanged when asked again. Tolerance: round-off of dot
