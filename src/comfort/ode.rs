@@ -236,6 +236,11 @@ impl<M: OdeModel> OdeModel for WithComfort<M> {
         }
     }
 
+    /// The model's held mode (inside its own part of the state).
+    fn held(&self) -> std::ops::Range<usize> {
+        self.model.held()
+    }
+
     /// The model's switching, on its own part of the state: the filters and accumulators are
     /// smooth, and a switch leaves them as they are.
     fn switches(&self) -> usize {
