@@ -9,16 +9,16 @@ use super::half_car_pitch_4dof::{axle_loads, linear_car, HalfCarPitch4DofFmu};
 use super::linear_slave::LinearBinding;
 use super::nonlinear_elements::{with_comfort, Elements};
 use super::ode_slave::{OdeBinding, OdeSetup};
-use crate::comfort::WithComfort;
+use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
-use crate::integrate::Road;
+use crate::integrate::{OdeModel, Road};
 use crate::models::nonlinear::half_car::{
     airborne, wheel, wheel_rate, NonlinearAxle, NonlinearHalfCar, Output as O, DISSIPATED, THETA,
     THETA_RATE, V_S, Z_S,
 };
-use crate::models::nonlinear::UnilateralTire;
+use crate::models::nonlinear::{UnilateralTire, OUTPUT_BOUND};
 
 /// One axle's nonlinear elements and whether its tire is unilateral.
 struct Axle {
@@ -96,6 +96,21 @@ impl OdeBinding for HalfCarPitch4DofNonlinear {
             (vr::ROAD_FRONT_H, vr::ROAD_FRONT_H_DOT),
             (vr::ROAD_REAR_H, vr::ROAD_REAR_H_DOT),
         ]
+    }
+
+    /// Without comfort channels (their statistics are not bounded here), by the car's bound.
+    fn outputs_bounded(model: &Self::Model, x: &[f64], road: &Road) -> bool {
+        model.dimension() == model.model.dimension() && model.model.outputs_bounded(x, road)
+    }
+
+    /// The body points of the outputs within the bound.
+    fn output_parameters_bounded(outputs: &[(u32, ComfortOutput<O>)]) -> bool {
+        outputs.iter().all(|(_, o)| match o {
+            ComfortOutput::Model(
+                O::PointDisplacement(p) | O::PointVelocity(p) | O::PointAcceleration(p),
+            ) => p.abs() <= OUTPUT_BOUND,
+            _ => true,
+        })
     }
 
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {

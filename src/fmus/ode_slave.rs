@@ -89,6 +89,12 @@ pub trait OdeBinding: 'static {
     fn outputs_bounded(_model: &Self::Model, _x: &[f64], _road: &Road) -> bool {
         false
     }
+    /// Whether the parameters the declared outputs carry (a static load, a body point) are
+    /// within what `outputs_bounded` assumes of them; checked once, at configuration (false:
+    /// the layer evaluates the outputs after every step).
+    fn output_parameters_bounded(_outputs: &[(u32, OutputOf<Self::Model>)]) -> bool {
+        true
+    }
 }
 
 type OutputOf<M> = <M as OdeModel>::Output;
@@ -125,7 +131,10 @@ impl<M: OdeModel> OdeSetup<M> {
 
 pub struct OdeSlave<B: OdeBinding> {
     model: B::Model,
+    /// Sorted by value reference (a binary search per output read).
     outputs: Vec<(u32, OutputOf<B::Model>)>,
+    /// `B::output_parameters_bounded` of the outputs.
+    parameters_bounded: bool,
     calculated: Vec<(u32, f64)>,
     solver: Dopri5,
     /// The exponential stepper when the binding gives a semi-linear split.
@@ -140,7 +149,11 @@ pub struct OdeSlave<B: OdeBinding> {
 
 impl<B: OdeBinding> OdeSlave<B> {
     fn lookup(&self, vr: u32) -> Option<OutputOf<B::Model>> {
-        self.outputs.iter().find(|(v, _)| *v == vr).map(|(_, o)| *o)
+        let i = self.outputs.partition_point(|(v, _)| *v < vr);
+        self.outputs
+            .get(i)
+            .filter(|(v, _)| *v == vr)
+            .map(|(_, o)| *o)
     }
 
     /// Road values and slopes at the current time (at most [`MAX_ROAD_INPUTS`], checked by
@@ -240,8 +253,11 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
                 B::road().len()
             ));
         }
-        let setup = B::build(values)?;
+        let mut setup = B::build(values)?;
         B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr))?;
+        // Stable: of two entries for one value reference the first stays the one read.
+        setup.outputs.sort_by_key(|(vr, _)| *vr);
+        let parameters_bounded = B::output_parameters_bounded(&setup.outputs);
         let n = setup.model.dimension();
         if setup.x0.len() != n || setup.x0.iter().any(|v| !v.is_finite()) {
             return Err(format!("the initial state must be {n} finite values"));
@@ -258,6 +274,7 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         Ok(OdeSlave {
             model: setup.model,
             outputs: setup.outputs,
+            parameters_bounded,
             calculated: setup.calculated,
             solver,
             exponential,
@@ -278,13 +295,25 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
             value: lines.value(),
             slope: lines.slope(),
         };
-        B::outputs_bounded(&self.model, &self.x, &road)
+        self.parameters_bounded && B::outputs_bounded(&self.model, &self.x, &road)
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         let o = self.lookup(vr)?;
         let lines = Self::road(inputs);
         Some(self.value(o, self.t, &self.x, lines.value(), lines.slope()))
+    }
+
+    /// The road lines once for all `vrs`.
+    fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
+        let lines = Self::road(inputs);
+        for (vr, out) in vrs.iter().zip(out.iter_mut()) {
+            match self.lookup(*vr) {
+                Some(o) => *out = self.value(o, self.t, &self.x, lines.value(), lines.slope()),
+                None => return false,
+            }
+        }
+        true
     }
 
     /// A transaction: on failure the state and the step-size memory are those of the step's

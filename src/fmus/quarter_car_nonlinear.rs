@@ -15,12 +15,14 @@ use super::quarter_car_1dof::QuarterCar1DofFmu;
 use super::quarter_car_2dof::QuarterCar2DofFmu;
 use super::static_load::{PlusStatic, StaticLoads};
 use super::LinearSlave;
-use crate::comfort::WithComfort;
+use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
-use crate::integrate::Road;
+use crate::integrate::{OdeModel, Road};
 use crate::models::nonlinear::quarter_car::{AIRBORNE, DISSIPATED, V_S, V_U, Z_S, Z_U};
-use crate::models::nonlinear::{NonlinearQuarterCar, Output as O, UnilateralTire, Wheel};
+use crate::models::nonlinear::{
+    NonlinearQuarterCar, Output as O, UnilateralTire, Wheel, OUTPUT_BOUND,
+};
 
 /// [`Elements`] from the generated `Parameters` and `vr` of either quarter car, by variable name.
 macro_rules! elements {
@@ -82,6 +84,32 @@ macro_rules! common_outputs {
     };
 }
 
+/// Without comfort channels (their statistics are not bounded here), by the car's bound.
+fn outputs_bounded(model: &WithComfort<NonlinearQuarterCar>, x: &[f64], road: &Road) -> bool {
+    model.dimension() == model.model.dimension() && model.model.outputs_bounded(x, road)
+}
+
+/// The static loads of the outputs within the car's bound.
+fn loads_bounded(outputs: &[(u32, ComfortOutput<O>)]) -> bool {
+    outputs.iter().all(|(_, o)| match o {
+        ComfortOutput::Model(O::TireTotalForce(w)) => w.abs() <= OUTPUT_BOUND,
+        _ => true,
+    })
+}
+
+/// The `OdeBinding` bound functions of either quarter car.
+macro_rules! bounds {
+    () => {
+        fn outputs_bounded(model: &Self::Model, x: &[f64], road: &Road) -> bool {
+            outputs_bounded(model, x, road)
+        }
+
+        fn output_parameters_bounded(outputs: &[(u32, ComfortOutput<O>)]) -> bool {
+            loads_bounded(outputs)
+        }
+    };
+}
+
 pub mod one_dof {
     use super::*;
     use crate::generated::QuarterCar1DOF::{vr, Parameters, DESCRIPTION};
@@ -117,6 +145,8 @@ pub mod one_dof {
         fn road() -> &'static [(u32, u32)] {
             &[(vr::ROAD_H, vr::ROAD_H_DOT)]
         }
+
+        bounds!();
 
         fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
             let linear = QuarterCar1DofFmu::build(v)?;
@@ -186,6 +216,8 @@ pub mod two_dof {
         fn road() -> &'static [(u32, u32)] {
             &[(vr::ROAD_H, vr::ROAD_H_DOT)]
         }
+
+        bounds!();
 
         fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {
             let linear = QuarterCar2DofFmu::build(v)?;

@@ -28,6 +28,21 @@ impl Tolerances {
     }
 }
 
+impl Tolerances {
+    /// [`Self::norm`] without the held components [held.0, held.1) (their error is 0 by
+    /// construction, `dopri5::Held`), still divided by the full dimension: the same value.
+    pub fn norm_free(&self, err: &[f64], x: &[f64], x_new: &[f64], held: (usize, usize)) -> f64 {
+        let n = err.len();
+        let term = |i: usize| {
+            let scale = self.atol[i] + self.rtol * x[i].abs().max(x_new[i].abs());
+            (err[i] / scale).powi(2)
+        };
+        let (a, b) = (held.0.min(n), held.1.min(n).max(held.0.min(n)));
+        let sum: f64 = (0..a).map(term).chain((b..n).map(term)).sum();
+        (sum / n.max(1) as f64).sqrt()
+    }
+}
+
 /// PI controller state: the error of the last accepted step.
 #[derive(Clone, Copy, Debug)]
 pub struct Controller {

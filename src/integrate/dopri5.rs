@@ -47,13 +47,29 @@ pub struct Stats {
     pub evaluations: usize,
 }
 
+/// Components [start, end) of the state that the integrator holds: their derivative is 0 by
+/// construction (the mode of a hybrid model, `OdeModel::held`), so they are left out of the
+/// stage sums, the error estimate and the continuous extension. The result is the same bit for
+/// bit (a stage of a held component is x + h 0 = x, its error 0, its extension x); the error
+/// norm still divides by the full dimension.
+pub type Held = (usize, usize);
+
+/// The component indices below `n` that are not held, as two ranges.
+#[inline(always)]
+fn free(held: Held, n: usize) -> [std::ops::Range<usize>; 2] {
+    let (a, b) = (held.0.min(n), held.1.min(n));
+    [0..a, b.max(a)..n]
+}
+
 /// The 4th-order continuous extension over the last accepted step [t0, t0 + h]:
-/// x(t0 + theta h) = r0 + theta (r1 + (1 - theta) (r2 + theta (r3 + (1 - theta) r4))).
+/// x(t0 + theta h) = r0 + theta (r1 + (1 - theta) (r2 + theta (r3 + (1 - theta) r4))); a held
+/// component is r0.
 #[derive(Clone, Debug)]
 pub struct DenseOutput {
     pub t0: f64,
     pub h: f64,
     r: [Vec<f64>; 5],
+    held: Held,
 }
 
 impl DenseOutput {
@@ -62,6 +78,7 @@ impl DenseOutput {
             t0: 0.0,
             h: 0.0,
             r: std::array::from_fn(|_| vec![0.0; n]),
+            held: (0, 0),
         }
     }
 
@@ -70,9 +87,14 @@ impl DenseOutput {
         let theta = (t - self.t0) / self.h;
         let theta1 = 1.0 - theta;
         let r = &self.r;
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = r[0][i]
-                + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])));
+        let n = out.len();
+        let [first, last] = free(self.held, n);
+        out[first.end..last.start].copy_from_slice(&r[0][first.end..last.start]);
+        for range in [first, last] {
+            for i in range {
+                out[i] = r[0][i]
+                    + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])));
+            }
         }
     }
 }
@@ -89,6 +111,10 @@ pub struct Dopri5 {
     x_new: Vec<f64>,
     err: Vec<f64>,
     dense: DenseOutput,
+    /// Components held constant (`Held`).
+    held: Held,
+    /// The event search's scratch space (`events::integrate_hybrid`).
+    pub(super) events: super::events::Scratch,
     pub stats: Stats,
 }
 
@@ -107,12 +133,27 @@ impl Dopri5 {
             x_new: vec![0.0; n],
             err: vec![0.0; n],
             dense: DenseOutput::new(n),
-            stats: Stats::default(),
+            held: (0, 0),
+            events: Default::default(),
+            stats: Default::default(),
         }
     }
 
     pub fn dimension(&self) -> usize {
         self.stage.len()
+    }
+
+    /// Holds components [start, end) constant from now on (`Held`): the caller promises their
+    /// derivative is exactly 0. An empty range integrates every component.
+    pub fn hold(&mut self, held: std::ops::Range<usize>) {
+        let n = self.dimension();
+        let held = if held.start < held.end {
+            (held.start.min(n), held.end.min(n))
+        } else {
+            (0, 0)
+        };
+        self.held = held;
+        self.dense.held = held;
     }
 
     /// The step-size memory, to save with a state.
@@ -231,37 +272,48 @@ impl Dopri5 {
     where
         F: FnMut(f64, &[f64], &mut [f64]),
     {
+        let (n, held) = (x.len(), self.held);
+        // Held components: the stage is x (x + h 0 exactly), the error 0.
+        let [first, last] = free(held, n);
+        self.stage[first.end..last.start].copy_from_slice(&x[first.end..last.start]);
         for s in 1..7 {
-            for i in 0..x.len() {
-                let incr: f64 = (0..s).map(|j| A[s][j] * self.k[j][i]).sum();
-                self.stage[i] = x[i] + h * incr;
+            for range in free(held, n) {
+                for i in range {
+                    let incr: f64 = (0..s).map(|j| A[s][j] * self.k[j][i]).sum();
+                    self.stage[i] = x[i] + h * incr;
+                }
             }
             f(t + C[s] * h, &self.stage, &mut self.k[s]);
         }
         self.stats.evaluations += 6;
         // Stage 7 was evaluated at x_new (FSAL): the 5th-order solution is stage 6's argument.
         self.x_new.copy_from_slice(&self.stage);
-        for i in 0..x.len() {
-            self.err[i] = h * (0..7).map(|j| E[j] * self.k[j][i]).sum::<f64>();
+        for range in free(held, n) {
+            for i in range {
+                self.err[i] = h * (0..7).map(|j| E[j] * self.k[j][i]).sum::<f64>();
+            }
         }
         if !all_finite(&self.x_new) || !all_finite(&self.k[6]) {
             return f64::NAN;
         }
-        self.tolerances.norm(&self.err, x, &self.x_new)
+        self.tolerances.norm_free(&self.err, x, &self.x_new, held)
     }
 
     fn fill_dense(&mut self, t: f64, h: f64, x: &[f64]) {
         let d = &mut self.dense;
         d.t0 = t;
         d.h = h;
-        for i in 0..x.len() {
-            let diff = self.x_new[i] - x[i];
-            let bspl = h * self.k[0][i] - diff;
-            d.r[0][i] = x[i];
-            d.r[1][i] = diff;
-            d.r[2][i] = bspl;
-            d.r[3][i] = diff - h * self.k[6][i] - bspl;
-            d.r[4][i] = h * (0..7).map(|j| D[j] * self.k[j][i]).sum::<f64>();
+        d.r[0].copy_from_slice(x);
+        let k = &self.k;
+        for range in free(self.held, x.len()) {
+            for i in range {
+                let diff = self.x_new[i] - x[i];
+                let bspl = h * k[0][i] - diff;
+                d.r[1][i] = diff;
+                d.r[2][i] = bspl;
+                d.r[3][i] = diff - h * k[6][i] - bspl;
+                d.r[4][i] = h * (0..7).map(|j| D[j] * k[j][i]).sum::<f64>();
+            }
         }
     }
 
@@ -296,6 +348,8 @@ impl Dopri5 {
     }
 }
 
+/// Every value finite: 0 x is 0 for a finite x and NaN otherwise (no early exit, no branch
+/// per component).
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
+    v.iter().fold(0.0, |s, x| s + 0.0 * x) == 0.0
 }

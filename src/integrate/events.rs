@@ -75,26 +75,47 @@ impl Line<'_> {
     }
 }
 
-/// Scratch space of the event search.
+/// Scratch space of [`integrate_hybrid`], kept in the [`Dopri5`] between calls so that a call
+/// allocates nothing once the sizes are known.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    x: Vec<f64>,
+    u: Vec<f64>,
+    u_rhs: Vec<f64>,
+    g: Vec<f64>,
+    g_before: Vec<f64>,
+}
+
+impl Scratch {
+    fn fit(&mut self, n: usize, m: usize, switches: usize) {
+        self.x.resize(n, 0.0);
+        self.u.resize(m, 0.0);
+        self.u_rhs.resize(m, 0.0);
+        self.g.resize(switches, 0.0);
+        self.g_before.resize(switches, 0.0);
+    }
+}
+
+/// The event search, on the scratch space.
 struct Locator<'a, M: OdeModel> {
     model: &'a M,
     line: &'a Line<'a>,
-    x: Vec<f64>,
-    u: Vec<f64>,
-    g: Vec<f64>,
-    g_before: Vec<f64>,
+    x: &'a mut [f64],
+    u: &'a mut [f64],
+    g: &'a mut [f64],
+    g_before: &'a mut [f64],
 }
 
 impl<M: OdeModel> Locator<'_, M> {
     /// g(t) on the continuous extension into `self.g`.
     fn sample(&mut self, d: &DenseOutput, t: f64) {
-        d.at(t, &mut self.x);
-        self.line.at(t, &mut self.u);
+        d.at(t, self.x);
+        self.line.at(t, self.u);
         let road = Road {
-            value: &self.u,
+            value: self.u,
             slope: self.line.road.slope,
         };
-        self.model.switching(t, &self.x, &road, &mut self.g);
+        self.model.switching(t, self.x, &road, self.g);
     }
 
     fn switching_function(&mut self, d: &DenseOutput, i: usize, t: f64) -> f64 {
@@ -128,7 +149,7 @@ impl<M: OdeModel> Locator<'_, M> {
             if first.is_some() {
                 return first;
             }
-            self.g_before.copy_from_slice(&self.g);
+            self.g_before.copy_from_slice(self.g);
             a = b;
         }
         None
@@ -173,7 +194,8 @@ impl<M: OdeModel> Locator<'_, M> {
 }
 
 /// Integrates the hybrid `model` from t0 to t1 with road lines u0 + r (tau - t0), locating
-/// every switch (module documentation). Returns the number of switches.
+/// every switch (module documentation); the model's held components (`OdeModel::held`) are
+/// held. Returns the number of switches.
 pub fn integrate_hybrid<M: OdeModel>(
     solver: &mut Dopri5,
     model: &M,
@@ -182,17 +204,39 @@ pub fn integrate_hybrid<M: OdeModel>(
     x: &mut [f64],
     road: &Road,
 ) -> Result<usize, HybridError> {
+    solver.hold(model.held());
+    let mut scratch = std::mem::take(&mut solver.events);
+    scratch.fit(x.len(), road.value.len(), model.switches());
+    let result = integrate_on(solver, &mut scratch, model, t0, t1, x, road);
+    solver.events = scratch;
+    result
+}
+
+fn integrate_on<M: OdeModel>(
+    solver: &mut Dopri5,
+    scratch: &mut Scratch,
+    model: &M,
+    t0: f64,
+    t1: f64,
+    x: &mut [f64],
+    road: &Road,
+) -> Result<usize, HybridError> {
     let line = Line { road, t0 };
     model.make_consistent(t0, x, road);
-    let m = road.value.len();
-    let mut u = vec![0.0; m];
+    let Scratch {
+        x: xs,
+        u: us,
+        u_rhs: u,
+        g,
+        g_before,
+    } = scratch;
     let mut locator = Locator {
         model,
         line: &line,
-        x: vec![0.0; x.len()],
-        u: vec![0.0; m],
-        g: vec![0.0; model.switches()],
-        g_before: vec![0.0; model.switches()],
+        x: xs,
+        u: us,
+        g,
+        g_before,
     };
     let (mut t, mut events) = (t0, 0);
     let budget = solver.stats.accepted + MAX_STEPS;
@@ -201,9 +245,9 @@ pub fn integrate_hybrid<M: OdeModel>(
             return Err(IntegrationError::TooManySteps { t }.into());
         }
         let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
-            line.at(tau, &mut u);
+            line.at(tau, u);
             let road = Road {
-                value: &u,
+                value: u,
                 slope: road.slope,
             };
             model.derivatives(tau, x, &road, dx);
@@ -222,10 +266,9 @@ pub fn integrate_hybrid<M: OdeModel>(
             if events > MAX_EVENTS {
                 return Err(HybridError::Chattering { t: end });
             }
-            let mut u = vec![0.0; m];
-            line.at(end, &mut u);
+            line.at(end, u);
             let here = Road {
-                value: &u,
+                value: u,
                 slope: road.slope,
             };
             model.switch(i, end, x, &here);

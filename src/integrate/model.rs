@@ -33,6 +33,12 @@ pub trait OdeModel: 'static {
     ) -> Option<f64> {
         None
     }
+    /// Components [start, end) whose derivative is 0 in every state (the stored mode of a
+    /// hybrid model): the event-locating integration holds them instead of integrating them
+    /// (`dopri5::Held`; the same result, less work). Default: none.
+    fn held(&self) -> std::ops::Range<usize> {
+        0..0
+    }
     /// Number of switching functions (0: a smooth model, integrated without event location).
     fn switches(&self) -> usize {
         0

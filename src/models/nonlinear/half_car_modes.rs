@@ -140,6 +140,11 @@ impl OdeModel for NonlinearHalfCar {
         self.evaluate(output, x, road)
     }
 
+    /// Both axles' modes.
+    fn held(&self) -> std::ops::Range<usize> {
+        mode(0, 0)..DIMENSION
+    }
+
     fn switches(&self) -> usize {
         2 * PER_AXLE
     }

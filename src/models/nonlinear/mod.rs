@@ -9,11 +9,13 @@ pub mod damper;
 pub mod friction;
 pub mod half_car;
 mod half_car_modes;
+mod output_bounds;
 pub mod quarter_car;
 pub mod stops;
 
 pub use contact::UnilateralTire;
 pub use damper::{Damper, DamperTable};
 pub use friction::Coulomb;
+pub use output_bounds::OUTPUT_BOUND;
 pub use quarter_car::{NonlinearQuarterCar, Output, Suspension, Wheel};
 pub use stops::{Stop, Stops};

@@ -19,8 +19,6 @@
 //! DOF the body follows the road; it ends where the friction force it needs exceeds F_f, so the
 //! model never chatters between stick and slip.
 
-use nalgebra::{Matrix2, Vector2};
-
 use super::contact::UnilateralTire;
 use super::damper::Damper;
 use super::friction::Coulomb;
@@ -114,11 +112,11 @@ pub enum Output {
 
 /// Deflection, its rate and the tire's (h - z_u, h' - z_u') at one point.
 #[derive(Clone, Copy, Debug)]
-struct Kinematics {
-    d: f64,
-    v: f64,
-    tire_d: f64,
-    tire_v: f64,
+pub(super) struct Kinematics {
+    pub d: f64,
+    pub v: f64,
+    pub tire_d: f64,
+    pub tire_v: f64,
 }
 
 fn flag(x: f64) -> bool {
@@ -165,7 +163,7 @@ impl NonlinearQuarterCar {
         x
     }
 
-    fn kinematics(&self, x: &[f64], road: &Road) -> Kinematics {
+    pub(super) fn kinematics(&self, x: &[f64], road: &Road) -> Kinematics {
         let (h, hd) = (road.value[0], road.slope[0]);
         match self.wheel {
             None => Kinematics {
@@ -184,7 +182,7 @@ impl NonlinearQuarterCar {
     }
 
     /// tau F_d(tau v) in the mode of x (branch and segment).
-    fn damper_force(&self, v: f64, x: &[f64]) -> f64 {
+    pub(super) fn damper_force(&self, v: f64, x: &[f64]) -> f64 {
         let tau = self.suspension.damper_ratio;
         tau * self
             .suspension
@@ -225,7 +223,7 @@ impl NonlinearQuarterCar {
     }
 
     /// The dynamic load on the road: the tire force F_z, or with one DOF the suspension's.
-    fn road_load(&self, k: &Kinematics, x: &[f64]) -> f64 {
+    pub(super) fn road_load(&self, k: &Kinematics, x: &[f64]) -> f64 {
         match self.wheel {
             None => self.suspension_force(k, x),
             Some(_) => self.tire_force(k, x),
@@ -248,7 +246,7 @@ impl NonlinearQuarterCar {
     }
 
     /// Friction force in the mode of x.
-    fn friction_force(&self, k: &Kinematics, x: &[f64]) -> f64 {
+    pub(super) fn friction_force(&self, k: &Kinematics, x: &[f64]) -> f64 {
         if flag(x[STICK]) {
             self.required_friction(k, x)
         } else {
@@ -262,7 +260,7 @@ impl NonlinearQuarterCar {
     }
 
     /// (z_s'', z_u'') in the mode of x.
-    fn accelerations(&self, k: &Kinematics, x: &[f64]) -> (f64, f64) {
+    pub(super) fn accelerations(&self, k: &Kinematics, x: &[f64]) -> (f64, f64) {
         let ms = self.sprung_mass;
         match self.wheel {
             None if flag(x[STICK]) => (0.0, 0.0),
@@ -275,10 +273,16 @@ impl NonlinearQuarterCar {
                 }
                 let f = self.suspension_force(k, x);
                 let (mu, b) = (w.mass, w.beta);
-                // Eq. 26.56 with the errata's off-diagonal -m_u beta.
-                let m = Matrix2::new(ms + mu * b, -mu * b, -mu * b, mu * (1.0 + b));
-                let a = m.lu().solve(&Vector2::new(f, ft - f)).unwrap_or_default();
-                (a[0], a[1])
+                // Eq. 26.56 with the errata's off-diagonal -m_u beta, M a = [F, F_z - F],
+                // solved in closed form; det M = m_u (m_s (1 + beta) + m_u beta) > 0, written
+                // without the cancellation of m11 m22 - m12^2 at large beta.
+                let (m11, m12, m22) = (ms + mu * b, -mu * b, mu * (1.0 + b));
+                let det = mu * (ms * (1.0 + b) + mu * b);
+                if det == 0.0 {
+                    return (0.0, 0.0);
+                }
+                let (r0, r1) = (f, ft - f);
+                ((m22 * r0 - m12 * r1) / det, (m11 * r1 - m12 * r0) / det)
             }
         }
     }
@@ -411,6 +415,11 @@ impl OdeModel for NonlinearQuarterCar {
             Output::Airborne => 1.0 - bit(flag(x[CONTACT])),
             Output::Sticking => bit(flag(x[STICK])),
         }
+    }
+
+    /// The mode: side, stick, stops, contact and the damper segment.
+    fn held(&self) -> std::ops::Range<usize> {
+        SIDE..DIMENSION
     }
 
     fn switches(&self) -> usize {
