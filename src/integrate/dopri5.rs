@@ -276,15 +276,13 @@ impl Dopri5 {
         // Held components: the stage is x (x + h 0 exactly), the error 0.
         let [first, last] = free(held, n);
         self.stage[first.end..last.start].copy_from_slice(&x[first.end..last.start]);
-        for s in 1..7 {
-            for range in free(held, n) {
-                for i in range {
-                    let incr: f64 = (0..s).map(|j| A[s][j] * self.k[j][i]).sum();
-                    self.stage[i] = x[i] + h * incr;
-                }
-            }
-            f(t + C[s] * h, &self.stage, &mut self.k[s]);
-        }
+        // Stage by stage with the stage number a constant (the sums unrolled).
+        self.stage_sum::<1>(f, t, h, x);
+        self.stage_sum::<2>(f, t, h, x);
+        self.stage_sum::<3>(f, t, h, x);
+        self.stage_sum::<4>(f, t, h, x);
+        self.stage_sum::<5>(f, t, h, x);
+        self.stage_sum::<6>(f, t, h, x);
         self.stats.evaluations += 6;
         // Stage 7 was evaluated at x_new (FSAL): the 5th-order solution is stage 6's argument.
         self.x_new.copy_from_slice(&self.stage);
@@ -297,6 +295,29 @@ impl Dopri5 {
             return f64::NAN;
         }
         self.tolerances.norm_free(&self.err, x, &self.x_new, held)
+    }
+
+    /// Stage S: its argument x + h sum_j<S a_Sj k_j (summed from j = 0 up, as an iterator sum)
+    /// and k_S.
+    #[inline(always)]
+    fn stage_sum<const S: usize>(
+        &mut self,
+        f: &mut impl FnMut(f64, &[f64], &mut [f64]),
+        t: f64,
+        h: f64,
+        x: &[f64],
+    ) {
+        let a = &A[S];
+        for range in free(self.held, x.len()) {
+            for i in range {
+                let mut incr = a[0] * self.k[0][i];
+                for j in 1..S {
+                    incr += a[j] * self.k[j][i];
+                }
+                self.stage[i] = x[i] + h * incr;
+            }
+        }
+        f(t + C[S] * h, &self.stage, &mut self.k[S]);
     }
 
     fn fill_dense(&mut self, t: f64, h: f64, x: &[f64]) {

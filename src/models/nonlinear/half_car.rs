@@ -247,7 +247,9 @@ impl NonlinearHalfCar {
         let mut at_rest = [0.0; 2];
         for j in 0..2 {
             let friction = &self.axles[j].suspension.friction;
-            at_rest[j] = self.elastic_and_damper(j, &Kinematics { v: 0.0, ..k[j] }, x);
+            if stick[j] {
+                at_rest[j] = self.elastic_and_damper(j, &Kinematics { v: 0.0, ..k[j] }, x);
+            }
             suspension[j] =
                 self.elastic_and_damper(j, &k[j], x) + friction.slip_force(x[mode(j, SIDE)]);
         }
