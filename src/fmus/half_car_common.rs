@@ -2,7 +2,7 @@
 //! parameters of sections 26.5.1-26.5.3, for either FMU's generated `vr` module, and the
 //! comfort outputs of the linear variants.
 
-use crate::models::half_car::HalfCarSummary;
+use crate::models::half_car::{HalfCarSummary, PitchBody};
 
 /// `PitchBody`, front and rear `AxleSuspension` from either FMU's generated `Parameters`, by the
 /// common variable names (the compiler checks both descriptions have them).
@@ -99,6 +99,14 @@ pub fn static_loads(summary: &HalfCarSummary, unsprung: [f64; 2], gravity: f64) 
     [
         (summary.front_mass_share + unsprung[0]) * gravity,
         (summary.rear_mass_share + unsprung[1]) * gravity,
+    ]
+}
+
+/// [`static_loads`] from the body alone (the same shares, Eq. 26.78: the same bits).
+pub fn body_static_loads(body: &PitchBody, unsprung: [f64; 2], gravity: f64) -> [f64; 2] {
+    [
+        (body.front_mass_share() + unsprung[0]) * gravity,
+        (body.rear_mass_share() + unsprung[1]) * gravity,
     ]
 }
 

@@ -3,7 +3,8 @@
 //! `half_car_pitch_4dof_nonlinear.rs`.
 
 use super::half_car_common::{
-    half_car_calculated, half_car_parameters, linear_half_car_comfort, static_loads,
+    body_static_loads, half_car_calculated, half_car_parameters, linear_half_car_comfort,
+    static_loads,
 };
 use super::linear_slave::{LinearBinding, LinearSetup, LinearSlave};
 use super::static_load::{PlusStatic, StaticLoads};
@@ -35,7 +36,8 @@ impl LinearBinding for HalfCarPitch4DofFmu {
     fn build(v: &Values) -> Result<LinearSetup, String> {
         let (car, summary) = linear_car(v)?;
         let (body, system) = (car.body, car.system());
-        let (hop_front, hop_rear) = car.wheel_hop_frequencies();
+        let (hop_front, hop_rear) =
+            car.wheel_hop_frequencies_from(&summary.natural_frequencies, &summary.mode_shapes);
         let (a, b) = (body.front_distance, -body.rear_distance);
         let spec = linear_half_car_comfort!(vr, v, HalfCar4Dof, car, axle_loads(v, &summary));
         let zero = || Observation::zero(4, 2);
@@ -150,12 +152,13 @@ pub fn axle_loads(v: &Values, summary: &HalfCarSummary) -> [f64; 2] {
 pub struct AxleLoads;
 
 impl StaticLoads for AxleLoads {
-    /// Called after the linear slave configured from the same values, so the car is valid.
+    /// Called after the linear slave configured from the same values, so the car is valid; the
+    /// loads need the body alone (not the car's modes: issue 13, set-up).
     fn loads(v: &Values) -> Vec<(u32, f64)> {
-        let Ok((_, summary)) = linear_car(v) else {
-            return Vec::new();
-        };
-        let [front, rear] = axle_loads(v, &summary);
+        let p = Parameters::from_values(v);
+        let (body, _, _) = half_car_parameters!(p);
+        let unsprung = [p.front_unsprung_mass, p.rear_unsprung_mass];
+        let [front, rear] = body_static_loads(&body, unsprung, p.gravity);
         vec![
             (vr::TIRE_FRONT_TOTAL_FORCE, front),
             (vr::TIRE_REAR_TOTAL_FORCE, rear),

@@ -98,25 +98,35 @@ pub struct LinearSlave<B: LinearBinding> {
     /// memory per instance, issue 13).
     derivative_rows: OnceCell<Vec<f64>>,
     outputs: usize,
-    /// Row of each value reference (dense; `NO_ROW` where no output).
-    row_of_vr: Vec<u16>,
+    /// Row of each value reference (dense; `NO_ROW` where no output, `COMFORT_ROW` for a
+    /// comfort output).
+    row_of_vr: Box<[u8]>,
     width: usize,
     /// Largest sum of |row entries| over the outputs' rows (order 0), or infinity: with
     /// sum |z_i| <= m every output is at most `output_bound * m` in magnitude.
     output_bound: f64,
     /// Slots of each road input (height and rate), in the order of `B::road()`.
     road: Vec<LineSlots>,
-    calculated: Vec<(u32, f64)>,
+    calculated: Box<[(u32, f64)]>,
     stepper: ExactStepper,
-    /// Outputs reporting comfort statistics (0 while `comfort` is None), and the statistics
-    /// when `comfort.enabled`: then they advance the state in place of `stepper`.
-    comfort_figures: Vec<(u32, usize, Figure)>,
-    comfort: Option<ComfortRun>,
+    /// The figure behind each comfort output and the statistics, when `comfort.enabled`:
+    /// then they advance the state in place of `stepper`. With the statistics off the
+    /// outputs are 0 (`COMFORT_ROW` tells them) and nothing is kept (issue 13).
+    comfort_figures: Box<[(u32, usize, Figure)]>,
+    comfort: Option<Box<ComfortRun>>,
     x: DVector<f64>,
     _binding: PhantomData<B>,
 }
 
-const NO_ROW: u16 = u16::MAX;
+const NO_ROW: u8 = u8::MAX;
+
+/// The row index of a comfort output: no row (past every row and derivative row, since there
+/// are at most `MAX_ROWS`), so [`LinearSlave::comfort_value`] answers for it.
+const COMFORT_ROW: u8 = u8::MAX - 1;
+
+/// Most distinct output rows: with `COMFORT_ROW` above twice this, the index of a comfort
+/// output is past every packed row of every order (the largest model has about 30).
+const MAX_ROWS: usize = (COMFORT_ROW as usize - 1) / 2;
 
 /// Most road inputs a linear model may have (the half and roll cars have two; the built-in
 /// road serves at most four).
@@ -234,13 +244,21 @@ impl<B: LinearBinding> LinearSlave<B> {
 
     /// Comfort output `vr` with z = [x; h; r] (`width` long); 0 when the statistics are off.
     fn comfort_value(&self, vr: u32, z: &[f64], width: usize) -> Option<f64> {
-        let (_, k, figure) = *self.comfort_figures.iter().find(|f| f.0 == vr)?;
+        if !self.is_comfort_output(vr) {
+            return None;
+        }
         let Some(run) = &self.comfort else {
             return Some(0.0);
         };
+        let (_, k, figure) = *self.comfort_figures.iter().find(|f| f.0 == vr)?;
         let (n, m) = (self.x.len(), self.road.len());
         let z = &z[..width];
         Some(run.value(k, figure, &self.x, &z[n..n + m], &z[n + m..n + 2 * m]))
+    }
+
+    /// Whether `vr` reports a comfort statistic.
+    fn is_comfort_output(&self, vr: u32) -> bool {
+        self.row_of_vr.get(vr as usize) == Some(&COMFORT_ROW)
     }
 
     /// Outputs `vrs` (their `order`-th derivatives) into `out`; false if one is no output.
@@ -257,10 +275,16 @@ impl<B: LinearBinding> LinearSlave<B> {
     }
 
     /// Output rows over z (each output; the derivative orders come later, from
-    /// [`Self::derivative_rows`]), and the row index of each value reference.
-    fn pack_rows(setup: &LinearSetup, space: &StateSpace) -> (Vec<f64>, usize, Vec<u16>) {
-        let max_vr = setup.outputs.iter().map(|(vr, _)| *vr).max().unwrap_or(0);
+    /// [`Self::derivative_rows`]), and the row index of each value reference (`COMFORT_ROW`
+    /// for the comfort outputs that are no row).
+    fn pack_rows(setup: &LinearSetup, space: &StateSpace) -> Result<PackedRows, String> {
+        let figures = setup.comfort.figures.iter().map(|f| f.0);
+        let vrs = setup.outputs.iter().map(|(vr, _)| *vr).chain(figures);
+        let max_vr = vrs.max().unwrap_or(0);
         let mut row_of_vr = vec![NO_ROW; max_vr as usize + 1];
+        for (vr, _, _) in &setup.comfort.figures {
+            row_of_vr[*vr as usize] = COMFORT_ROW;
+        }
         let mut base: Vec<DVector<f64>> = Vec::new();
         let mut rows_of: Vec<(u32, DVector<f64>)> = Vec::with_capacity(setup.outputs.len());
         for (vr, observation) in &setup.outputs {
@@ -281,18 +305,35 @@ impl<B: LinearBinding> LinearSlave<B> {
                     base.len() - 1
                 }
             };
-            row_of_vr[vr as usize] = index as u16;
+            row_of_vr[vr as usize] = index as u8;
         }
-        let mut rows = Vec::new();
+        if base.len() > MAX_ROWS {
+            return Err(format!(
+                "the model has {} distinct outputs, more than the {MAX_ROWS} supported",
+                base.len()
+            ));
+        }
+        let mut rows = Vec::with_capacity(base.iter().map(|w| w.len()).sum());
         base.iter()
             .for_each(|w| rows.extend_from_slice(w.as_slice()));
-        rows.shrink_to_fit();
-        (rows, base.len(), row_of_vr)
+        Ok(PackedRows {
+            rows,
+            outputs: base.len(),
+            row_of_vr: row_of_vr.into_boxed_slice(),
+        })
     }
 }
 
+/// What [`LinearSlave::pack_rows`] gives: the rows, how many, the row of each value reference.
+struct PackedRows {
+    rows: Vec<f64>,
+    outputs: usize,
+    row_of_vr: Box<[u8]>,
+}
+
 /// Checks that the first-order form is finite and its rates below [`MAX_RATE`].
-fn check_state_space(space: &StateSpace) -> Result<(), String> {
+/// The stepper, built once, is the one the slave keeps.
+fn check_state_space(space: &StateSpace) -> Result<ExactStepper, String> {
     let (a, b) = (&space.a, &space.b);
     if a.iter().chain(b.iter()).any(|v| !v.is_finite()) {
         return Err("the system matrix non-finite".into());
@@ -300,7 +341,7 @@ fn check_state_space(space: &StateSpace) -> Result<(), String> {
     let stepper = ExactStepper::new(augmented_matrix(space), a.nrows());
     // The balanced norm of A for a unit step (the exponent of a 1 s step).
     match stepper.exponent_norm(1.0) {
-        Some(norm) if norm <= MAX_RATE => Ok(()),
+        Some(norm) if norm <= MAX_RATE => Ok(stepper),
         norm => Err(format!(
             "the system's fastest rate ||A|| = {:e} 1/s, above {MAX_RATE:e} 1/s: its matrix \
              exponential cannot be formed for useful steps",
@@ -309,15 +350,15 @@ fn check_state_space(space: &StateSpace) -> Result<(), String> {
     }
 }
 
-/// The first-order form of a valid system whose exponential can be formed, or what is wrong
-/// with it (a phrase to follow "makes").
-fn checked_space(system: &SecondOrderSystem) -> Result<StateSpace, String> {
+/// The first-order form of a valid system whose exponential can be formed and its stepper, or
+/// what is wrong with it (a phrase to follow "makes").
+fn checked_space(system: &SecondOrderSystem) -> Result<(StateSpace, ExactStepper), String> {
     system
         .validate()
         .map_err(|why| format!("the model invalid ({why})"))?;
     let space = system.state_space();
-    check_state_space(&space)?;
-    Ok(space)
+    let stepper = check_state_space(&space)?;
+    Ok((space, stepper))
 }
 
 /// Whether the values give a model that configures (for [`culprits`]).
@@ -380,18 +421,17 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         let setup = B::build(values)?;
         let figures = setup.comfort.figures.iter().map(|f| f.0);
         B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr).chain(figures))?;
-        let space = match checked_space(&setup.system) {
-            Ok(space) => space,
+        let (space, stepper) = match checked_space(&setup.system) {
+            Ok(checked) => checked,
             Err(why) => {
                 let (who, verb) = culprits::<B>(values);
                 return Err(format!("{who} {verb} {why}"));
             }
         };
-        let augmented = augmented_matrix(&space);
-        if augmented.ncols() > MAX_WIDTH {
+        let width = space.a.nrows() + 2 * space.b.ncols();
+        if width > MAX_WIDTH {
             return Err(format!(
-                "the model has {} states and inputs, more than the {MAX_WIDTH} supported",
-                augmented.ncols()
+                "the model has {width} states and inputs, more than the {MAX_WIDTH} supported"
             ));
         }
         let h0 = DVector::from_iterator(
@@ -404,10 +444,21 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 "the initial state (state start values and road inputs) is not finite".into(),
             );
         }
-        let (rows, outputs, row_of_vr) = Self::pack_rows(&setup, &space);
-        let comfort = match setup.comfort.enabled {
-            true => Some(ComfortRun::new(&setup.comfort, &setup.system, &space)?),
-            false => None,
+        let PackedRows {
+            rows,
+            outputs,
+            row_of_vr,
+        } = Self::pack_rows(&setup, &space)?;
+        let (comfort, comfort_figures) = match setup.comfort.enabled {
+            true => (
+                Some(Box::new(ComfortRun::new(
+                    &setup.comfort,
+                    &setup.system,
+                    &space,
+                )?)),
+                setup.comfort.figures.into_boxed_slice(),
+            ),
+            false => (None, Box::default()),
         };
         let m = setup.system.inputs();
         if m > MAX_ROAD_INPUTS {
@@ -415,7 +466,6 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 "the model has {m} road inputs, more than the {MAX_ROAD_INPUTS} supported"
             ));
         }
-        let width = augmented.ncols();
         Ok(LinearSlave {
             output_bound: row_bound(&rows, outputs, width),
             rows,
@@ -427,9 +477,9 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 .iter()
                 .map(|(h, rate)| values.line_slots(*h, *rate))
                 .collect(),
-            calculated: setup.calculated,
-            stepper: ExactStepper::new(augmented, x.len()),
-            comfort_figures: setup.comfort.figures,
+            calculated: setup.calculated.into_boxed_slice(),
+            stepper,
+            comfort_figures,
             comfort,
             x,
             _binding: PhantomData,
@@ -437,7 +487,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
     }
 
     fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        self.calculated.clone()
+        self.calculated.to_vec()
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
@@ -506,7 +556,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
     }
 
     fn partial_derivative(&self, unknown: u32, known: u32, inputs: &Inputs) -> Option<f64> {
-        if self.comfort_figures.iter().any(|f| f.0 == unknown) {
+        if self.is_comfort_output(unknown) {
             // Statistics of the past, and a_w through strictly proper filters (W_k: d = 0).
             return Some(0.0);
         }
@@ -539,7 +589,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
 
     fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
         let n = self.x.len();
-        let extra = self.comfort.as_ref().map_or(0, ComfortRun::saved_len);
+        let extra = self.comfort.as_ref().map_or(0, |run| run.saved_len());
         if state.len() != n + extra || state[..n].iter().any(|v| !v.is_finite()) {
             return Err(format!(
                 "expected {} finite state values, got {}",

@@ -26,7 +26,11 @@ pub const MAX_EXPONENT_NORM: f64 = 4.25 * (1u64 << 50) as f64;
 
 #[derive(Clone, Debug)]
 pub struct ExactStepper {
-    augmented: DMatrix<f64>,
+    /// The stored rows of the augmented matrix, row-major, `width` values each: the first
+    /// `states` ([A B 0]) when the rest is the fixed [0 0 I; 0 0 0] of z = [x; h; r] (formed
+    /// on demand, [`Self::augmented`]: less memory per instance, issue 13), else every row.
+    rows: Box<[f64]>,
+    width: usize,
     states: usize,
     /// Step sizes (bit patterns) of the cached transitions; the first `cached` are valid.
     step_bits: [u64; CACHE_SIZE],
@@ -38,6 +42,23 @@ pub struct ExactStepper {
     next: usize,
     /// The next state, swapped with the caller's on success (no copy, no allocation).
     scratch: DVector<f64>,
+}
+
+/// Whether the rows of `augmented` below `states` are [0 0 I; 0 0 0] over z = [x; h; r]
+/// (h and r of equal length).
+fn canonical_below(augmented: &DMatrix<f64>, states: usize) -> bool {
+    let width = augmented.ncols();
+    let Some(inputs) = width.checked_sub(states).filter(|extra| extra % 2 == 0) else {
+        return false;
+    };
+    let inputs = inputs / 2;
+    augmented.nrows() == width
+        && (states..width).all(|i| {
+            (0..width).all(|j| {
+                let one = i < states + inputs && j == i + inputs;
+                augmented[(i, j)].to_bits() == f64::from(u8::from(one)).to_bits()
+            })
+        })
 }
 
 /// Largest power of 2 by which balancing may scale a coordinate: bounds its loops.
@@ -120,8 +141,18 @@ impl Kernel for Advance<'_> {
 impl ExactStepper {
     /// `augmented` from [`super::observation::augmented_matrix`], `states` = dim x.
     pub fn new(augmented: DMatrix<f64>, states: usize) -> Self {
+        let width = augmented.ncols();
+        let stored = match canonical_below(&augmented, states) {
+            true => states,
+            false => augmented.nrows(),
+        };
+        let rows = (0..stored)
+            .flat_map(|i| (0..width).map(move |j| (i, j)))
+            .map(|(i, j)| augmented[(i, j)])
+            .collect();
         ExactStepper {
-            augmented,
+            rows,
+            width,
             states,
             step_bits: [0; CACHE_SIZE],
             cached: 0,
@@ -132,9 +163,14 @@ impl ExactStepper {
         }
     }
 
-    /// The augmented matrix [A B 0; 0 0 I; 0 0 0].
-    pub fn augmented(&self) -> &DMatrix<f64> {
-        &self.augmented
+    /// The augmented matrix [A B 0; 0 0 I; 0 0 0], formed from the stored rows.
+    pub fn augmented(&self) -> DMatrix<f64> {
+        let (width, stored) = (self.width, self.rows.len() / self.width.max(1));
+        let inputs = (width - self.states) / 2;
+        DMatrix::from_fn(width, width, |i, j| match i < stored {
+            true => self.rows[i * width + j],
+            false => f64::from(u8::from(i < self.states + inputs && j == i + inputs)),
+        })
     }
 
     /// [Phi Gamma_0 Gamma_1] for step `dt`, or why it cannot be formed: a step that is not
@@ -172,7 +208,7 @@ impl ExactStepper {
     fn balanced_exponent(&self, dt: f64) -> Option<(DMatrix<f64>, Vec<f64>)> {
         // exp(A) = D exp(D^-1 A D) D^-1: balancing keeps exp accurate in the small blocks when
         // states, inputs and their slopes differ in scale by orders of magnitude.
-        let a = &self.augmented * dt;
+        let a = self.augmented() * dt;
         if a.iter().any(|v| !v.is_finite()) {
             return None;
         }
@@ -189,7 +225,7 @@ impl ExactStepper {
 
     /// Elements of one cached transition matrix.
     fn matrix_len(&self) -> usize {
-        self.states * self.augmented.ncols()
+        self.states * self.width
     }
 
     fn slot_for(&mut self, dt: f64) -> Result<usize, String> {
@@ -216,7 +252,7 @@ impl ExactStepper {
             self.next = (i + 1) % CACHE_SIZE;
             i
         };
-        let width = self.augmented.ncols();
+        let width = self.width;
         let target = &mut self.matrices[i * len..(i + 1) * len];
         for (r, row) in target.chunks_exact_mut(width).enumerate() {
             row.iter_mut()
@@ -239,7 +275,7 @@ impl ExactStepper {
         dt: f64,
     ) -> Result<(), String> {
         let (nx, m) = (self.states, h.len());
-        if x.len() != nx || r.len() != m || nx + 2 * m != self.augmented.ncols() {
+        if x.len() != nx || r.len() != m || nx + 2 * m != self.width {
             return Err("state or road dimension does not match the model".into());
         }
         let i = self.slot_for(dt)?;
@@ -299,7 +335,7 @@ mod tests {
             let dt = steps[k % steps.len()];
             let (h, r) = ([0.05 * k as f64], [-0.3]);
             let z = DVector::from_vec(vec![x[0], x[1], h[0], r[0]]);
-            let expected = (&reference.augmented * dt).exp() * z;
+            let expected = (reference.augmented() * dt).exp() * z;
             s.advance(&mut x, &h, &r, dt).unwrap();
             for i in 0..2 {
                 let scale = expected.rows(0, 2).amax().max(1e-3);
@@ -307,6 +343,42 @@ mod tests {
             }
         }
         assert_eq!(s.cached_step_sizes(), CACHE_SIZE);
+    }
+
+    /// The augmented matrix formed back from the stored rows is the one given, bit for bit,
+    /// whether its rows below the states are the fixed [0 0 I; 0 0 0] (only [A B 0] kept) or
+    /// not (a chain of identities as `integrate::exponential` builds, a -0.0 below: all kept).
+    #[test]
+    fn the_augmented_matrix_is_kept_exactly() {
+        let canonical = stepper();
+        assert_eq!(
+            canonical.rows.len(),
+            2 * 4,
+            "only the state rows are stored"
+        );
+        let mut other = canonical.augmented();
+        #[rustfmt::skip]
+        assert_eq!(other, DMatrix::from_row_slice(4, 4, &[
+            0.0, 1.0, 0.0, 0.0,
+            -400.0, -8.0, 400.0, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+            0.0, 0.0, 0.0, 0.0,
+        ]));
+        other[(3, 0)] = -0.0;
+        let kept = ExactStepper::new(other.clone(), 2);
+        assert_eq!(kept.rows.len(), 16);
+        let bits = |m: &DMatrix<f64>| m.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&kept.augmented()), bits(&other));
+        #[rustfmt::skip]
+        let chain = DMatrix::from_row_slice(4, 4, &[
+            -2.0, 1.0, 0.0, 0.0,
+            0.0, 0.0, 1.0, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+            0.0, 0.0, 0.0, 0.0,
+        ]);
+        let kept = ExactStepper::new(chain.clone(), 1);
+        assert_eq!(bits(&kept.augmented()), bits(&chain));
+        assert_eq!(kept.rows.len(), 16, "no [x; h; r] split: every row kept");
     }
 
     /// Steps whose exponential cannot be formed are refused before `exp` and leave the

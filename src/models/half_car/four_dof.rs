@@ -162,6 +162,11 @@ impl HalfCar4Dof {
     /// larger front unsprung kinetic energy m_1 Z_1^2 is the front one.
     pub fn wheel_hop_frequencies(&self) -> (f64, f64) {
         let (omegas, shapes) = self.system().undamped_modes();
+        self.wheel_hop_frequencies_from(&omegas, &shapes)
+    }
+
+    /// As [`Self::wheel_hop_frequencies`], from `self.system().undamped_modes()` already formed.
+    pub fn wheel_hop_frequencies_from(&self, omegas: &[f64], shapes: &DMatrix<f64>) -> (f64, f64) {
         let energy =
             |j: usize, k: usize| self.axle(j).unsprung_mass * shapes[(wheel(j), k)].powi(2);
         // front share of mode 2 >= front share of mode 3, cross-multiplied

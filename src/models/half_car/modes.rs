@@ -1,6 +1,8 @@
 //! Which body mode is bounce and which is pitch (section 26.5.1, Fig. 26.28), their nodes, and
 //! Olley's empirical criteria (section 26.5.3).
 
+use nalgebra::DMatrix;
+
 use crate::linear::SecondOrderSystem;
 
 /// Coordinate indices of the body heave Z_s and pitch theta in q.
@@ -27,6 +29,11 @@ impl BodyModes {
     /// rigid-tire model sum to 1, so the split is unambiguous unless both are exactly 1/2.
     pub fn of(system: &SecondOrderSystem) -> Self {
         let (omegas, shapes) = system.undamped_modes();
+        Self::from_modes(system, &omegas, &shapes)
+    }
+
+    /// As [`Self::of`], from `system.undamped_modes()` already formed.
+    pub fn from_modes(system: &SecondOrderSystem, omegas: &[f64], shapes: &DMatrix<f64>) -> Self {
         let (m, j) = (system.mass[(HEAVE, HEAVE)], system.mass[(PITCH, PITCH)]);
         let shape = |k: usize| normalized(shapes[(HEAVE, k)], shapes[(PITCH, k)]);
         let heave_share = |k: usize| {

@@ -4,6 +4,8 @@ use super::body::{
     pitch_center_distance, split_quarter_car_frequencies, AxleSuspension, PitchBody,
 };
 use super::modes::{BodyModes, OlleyCriteria};
+use nalgebra::DMatrix;
+
 use crate::linear::SecondOrderSystem;
 
 /// Geometry, split quarter-cars, body modes and Olley's criteria; frequencies in rad/s.
@@ -20,6 +22,8 @@ pub struct HalfCarSummary {
     pub pitch_center_distance: f64,
     /// all undamped natural frequencies, ascending
     pub natural_frequencies: Vec<f64>,
+    /// their mass-normalized mode shapes (columns), as `SecondOrderSystem::undamped_modes`
+    pub mode_shapes: DMatrix<f64>,
     pub modes: BodyModes,
     pub olley: OlleyCriteria,
 }
@@ -32,7 +36,9 @@ impl HalfCarSummary {
         system: &SecondOrderSystem,
     ) -> Self {
         let (f, r) = split_quarter_car_frequencies(body, front, rear);
-        let modes = BodyModes::of(system);
+        // One eigen-decomposition for the body modes and the frequencies (issue 13: set-up).
+        let (omegas, shapes) = system.undamped_modes();
+        let modes = BodyModes::from_modes(system, &omegas, &shapes);
         HalfCarSummary {
             wheelbase: body.wheelbase(),
             radius_of_gyration: body.radius_of_gyration(),
@@ -42,7 +48,8 @@ impl HalfCarSummary {
             front_quarter_car: f,
             rear_quarter_car: r,
             pitch_center_distance: pitch_center_distance(body, front, rear),
-            natural_frequencies: system.undamped_modes().0,
+            natural_frequencies: omegas,
+            mode_shapes: shapes,
             olley: OlleyCriteria::new(f, r, &modes),
             modes,
         }
