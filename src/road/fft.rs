@@ -2,6 +2,7 @@
 //! `libm`), so the generated roads are the same bit for bit on every platform.
 
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// A complex number as (re, im).
 pub type Complex = (f64, f64);
@@ -15,12 +16,7 @@ pub fn inverse_dft(x: &mut [Complex]) {
     let mut len = 2;
     while len <= n {
         let half = len / 2;
-        let twiddles: Vec<Complex> = (0..half)
-            .map(|k| {
-                let angle = 2.0 * PI * k as f64 / len as f64;
-                (libm::cos(angle), libm::sin(angle))
-            })
-            .collect();
+        let twiddles = twiddles(len);
         for start in (0..n).step_by(len) {
             for (k, w) in twiddles.iter().enumerate() {
                 let (a, b) = (x[start + k], x[start + k + half]);
@@ -30,6 +26,29 @@ pub fn inverse_dft(x: &mut [Complex]) {
             }
         }
         len *= 2;
+    }
+}
+
+/// Largest log2 of a length whose twiddles are kept (beyond it they are formed per call).
+const KEPT_LEVELS: usize = 16;
+
+/// e^{+2πik/len} for k < len/2, formed once per length and kept for the process (the same
+/// `libm` calls on the same arguments: the same bits). They were formed on every transform,
+/// three per road segment: most of the random road's set-up time (issue 13).
+fn twiddles(len: usize) -> std::borrow::Cow<'static, [Complex]> {
+    static KEPT: [OnceLock<Box<[Complex]>>; KEPT_LEVELS + 1] =
+        [const { OnceLock::new() }; KEPT_LEVELS + 1];
+    let form = || -> Box<[Complex]> {
+        (0..len / 2)
+            .map(|k| {
+                let angle = 2.0 * PI * k as f64 / len as f64;
+                (libm::cos(angle), libm::sin(angle))
+            })
+            .collect()
+    };
+    match KEPT.get(len.trailing_zeros() as usize) {
+        Some(kept) => std::borrow::Cow::Borrowed(&kept.get_or_init(form)[..]),
+        None => std::borrow::Cow::Owned(form().into_vec()),
     }
 }
 
