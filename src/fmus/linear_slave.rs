@@ -12,7 +12,8 @@ use crate::fmi2::description::{Causality, ModelDescription};
 use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
 use crate::linear::kernel::{dispatch, dot, Kernel, MAX_WIDTH};
 use crate::linear::{
-    augmented_matrix, ExactStepper, Observation, OutputRow, SecondOrderSystem, StateSpace,
+    augmented_matrix, ExactStepper, Observation, OutputRow, RowScratch, SecondOrderSystem,
+    StateSpace,
 };
 
 /// What one linear FMU declares.
@@ -41,7 +42,8 @@ impl LinearSetup {
         let n = system.dofs();
         LinearSetup {
             system,
-            outputs: Vec::new(),
+            // Room for the largest model's outputs and states (about 60): no regrowth.
+            outputs: Vec::with_capacity(64),
             q0: DVector::zeros(n),
             qdot0: DVector::zeros(n),
             calculated: Vec::new(),
@@ -287,8 +289,9 @@ impl<B: LinearBinding> LinearSlave<B> {
         }
         let mut base: Vec<DVector<f64>> = Vec::new();
         let mut rows_of: Vec<(u32, DVector<f64>)> = Vec::with_capacity(setup.outputs.len());
+        let mut scratch = RowScratch::default();
         for (vr, observation) in &setup.outputs {
-            let row = OutputRow::new(&setup.system, space, observation).augmented();
+            let row = OutputRow::augmented_row(&setup.system, space, observation, &mut scratch);
             // A value reference declared twice: the later observation wins, as before.
             match rows_of.iter_mut().find(|(v, _)| v == vr) {
                 Some(existing) => existing.1 = row,

@@ -46,9 +46,12 @@ impl LinearBinding for QuarterCarTireFmu {
             mode_count: count(p.tire_mode_count),
         };
         car.validate()?;
-        let system = car.system();
+        // The tire's modes (an eigen-decomposition) once for the system and every output
+        // (issue 13: set-up).
+        let modes = car.modes();
+        let system = car.system_of(&modes);
         let (omegas, _) = system.undamped_modes();
-        let internal = car.modes().internal_frequencies;
+        let tire_force = car.tire_force_of(&modes);
         let suspension = car.suspension();
         // Static load: the body, the wheel and every tire ring, (m_s + m_u + n m_0) g.
         let rings = car.tire.ring_count as f64 * car.tire.ring_mass;
@@ -57,7 +60,7 @@ impl LinearBinding for QuarterCarTireFmu {
             vr,
             v,
             car.body_acceleration(),
-            car.tire_force(),
+            tire_force.clone(),
             static_load,
             suspension.deflection_rate(),
             suspension.deflection(),
@@ -72,13 +75,19 @@ impl LinearBinding for QuarterCarTireFmu {
             .output(vr::SUSPENSION_DEFLECTION_RATE, suspension.deflection_rate())
             .output(vr::SUSPENSION_SPRING_FORCE, suspension.spring_force())
             .output(vr::SUSPENSION_DAMPER_FORCE, suspension.damper_force())
-            .output(vr::TIRE_CONTACT_Z, car.contact_displacement())
+            .output(vr::TIRE_CONTACT_Z, car.contact_displacement_of(&modes))
             .output(vr::TIRE_DEFLECTION, car.tire_deflection())
-            .output(vr::TIRE_FORCE, car.tire_force())
+            .output(vr::TIRE_FORCE, tire_force)
             .calculated(vr::NATURAL_FREQUENCY_1, nth_hz(&omegas, 0))
             .calculated(vr::NATURAL_FREQUENCY_2, nth_hz(&omegas, 1))
             .calculated(vr::NATURAL_FREQUENCY_3, nth_hz(&omegas, 2))
-            .calculated(vr::TIRE_INTERNAL_FREQUENCY_1, nth_hz(&internal, 0))
-            .calculated(vr::TIRE_INTERNAL_FREQUENCY_2, nth_hz(&internal, 1)))
+            .calculated(
+                vr::TIRE_INTERNAL_FREQUENCY_1,
+                nth_hz(&modes.internal_frequencies, 0),
+            )
+            .calculated(
+                vr::TIRE_INTERNAL_FREQUENCY_2,
+                nth_hz(&modes.internal_frequencies, 1),
+            ))
     }
 }

@@ -26,10 +26,11 @@ pub const MAX_EXPONENT_NORM: f64 = 4.25 * (1u64 << 50) as f64;
 
 #[derive(Clone, Debug)]
 pub struct ExactStepper {
-    /// The stored rows of the augmented matrix, row-major, `width` values each: the first
-    /// `states` ([A B 0]) when the rest is the fixed [0 0 I; 0 0 0] of z = [x; h; r] (formed
-    /// on demand, [`Self::augmented`]: less memory per instance, issue 13), else every row.
+    /// The stored part of the augmented matrix, row-major, `stored_columns` values a row: [A B]
+    /// when the rest is the fixed [0; 0 0 I; 0 0 0] of z = [x; h; r] (formed on demand,
+    /// [`Self::augmented`]: less memory per instance, issue 13), else every row in full.
     rows: Box<[f64]>,
+    stored_columns: usize,
     width: usize,
     states: usize,
     /// Step sizes (bit patterns) of the cached transitions; the first `cached` are valid.
@@ -44,21 +45,29 @@ pub struct ExactStepper {
     scratch: DVector<f64>,
 }
 
-/// Whether the rows of `augmented` below `states` are [0 0 I; 0 0 0] over z = [x; h; r]
-/// (h and r of equal length).
-fn canonical_below(augmented: &DMatrix<f64>, states: usize) -> bool {
+/// The entry of [A B 0; 0 0 I; 0 0 0] over z = [x; h; r] outside [A B] (`states` = dim x,
+/// `inputs` = dim h), or None inside [A B].
+fn fixed_entry(i: usize, j: usize, states: usize, inputs: usize) -> Option<f64> {
+    match (i < states, j < states + inputs) {
+        (true, true) => None,
+        (true, false) => Some(0.0),
+        (false, _) => Some(f64::from(u8::from(i < states + inputs && j == i + inputs))),
+    }
+}
+
+/// The dimension of h when `augmented` is [A B 0; 0 0 I; 0 0 0] over z = [x; h; r] (every
+/// fixed entry exactly, +0.0 for the zeros), else None.
+fn canonical_inputs(augmented: &DMatrix<f64>, states: usize) -> Option<usize> {
     let width = augmented.ncols();
-    let Some(inputs) = width.checked_sub(states).filter(|extra| extra % 2 == 0) else {
-        return false;
-    };
-    let inputs = inputs / 2;
-    augmented.nrows() == width
-        && (states..width).all(|i| {
+    let inputs = width.checked_sub(states).filter(|extra| extra % 2 == 0)? / 2;
+    let canonical = augmented.nrows() == width
+        && (0..width).all(|i| {
             (0..width).all(|j| {
-                let one = i < states + inputs && j == i + inputs;
-                augmented[(i, j)].to_bits() == f64::from(u8::from(one)).to_bits()
+                fixed_entry(i, j, states, inputs)
+                    .is_none_or(|fixed| augmented[(i, j)].to_bits() == fixed.to_bits())
             })
-        })
+        });
+    canonical.then_some(inputs)
 }
 
 /// Largest power of 2 by which balancing may scale a coordinate: bounds its loops.
@@ -142,16 +151,17 @@ impl ExactStepper {
     /// `augmented` from [`super::observation::augmented_matrix`], `states` = dim x.
     pub fn new(augmented: DMatrix<f64>, states: usize) -> Self {
         let width = augmented.ncols();
-        let stored = match canonical_below(&augmented, states) {
-            true => states,
-            false => augmented.nrows(),
+        let (stored_rows, stored_columns) = match canonical_inputs(&augmented, states) {
+            Some(inputs) => (states, states + inputs),
+            None => (augmented.nrows(), width),
         };
-        let rows = (0..stored)
-            .flat_map(|i| (0..width).map(move |j| (i, j)))
+        let rows = (0..stored_rows)
+            .flat_map(|i| (0..stored_columns).map(move |j| (i, j)))
             .map(|(i, j)| augmented[(i, j)])
             .collect();
         ExactStepper {
             rows,
+            stored_columns,
             width,
             states,
             step_bits: [0; CACHE_SIZE],
@@ -165,11 +175,13 @@ impl ExactStepper {
 
     /// The augmented matrix [A B 0; 0 0 I; 0 0 0], formed from the stored rows.
     pub fn augmented(&self) -> DMatrix<f64> {
-        let (width, stored) = (self.width, self.rows.len() / self.width.max(1));
-        let inputs = (width - self.states) / 2;
-        DMatrix::from_fn(width, width, |i, j| match i < stored {
-            true => self.rows[i * width + j],
-            false => f64::from(u8::from(i < self.states + inputs && j == i + inputs)),
+        let (width, columns) = (self.width, self.stored_columns);
+        if columns == width {
+            return DMatrix::from_fn(width, width, |i, j| self.rows[i * width + j]);
+        }
+        let inputs = columns - self.states;
+        DMatrix::from_fn(width, width, |i, j| {
+            fixed_entry(i, j, self.states, inputs).unwrap_or_else(|| self.rows[i * columns + j])
         })
     }
 
@@ -345,17 +357,13 @@ mod tests {
         assert_eq!(s.cached_step_sizes(), CACHE_SIZE);
     }
 
-    /// The augmented matrix formed back from the stored rows is the one given, bit for bit,
-    /// whether its rows below the states are the fixed [0 0 I; 0 0 0] (only [A B 0] kept) or
-    /// not (a chain of identities as `integrate::exponential` builds, a -0.0 below: all kept).
+    /// The augmented matrix formed back from the stored part is the one given, bit for bit,
+    /// whether it is [A B 0; 0 0 I; 0 0 0] (only [A B] kept) or not (a -0.0 among the fixed
+    /// zeros, a chain of identities as `integrate::exponential` builds: all kept).
     #[test]
     fn the_augmented_matrix_is_kept_exactly() {
         let canonical = stepper();
-        assert_eq!(
-            canonical.rows.len(),
-            2 * 4,
-            "only the state rows are stored"
-        );
+        assert_eq!(canonical.rows.len(), 2 * 3, "only [A B] is stored");
         let mut other = canonical.augmented();
         #[rustfmt::skip]
         assert_eq!(other, DMatrix::from_row_slice(4, 4, &[

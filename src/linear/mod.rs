@@ -6,5 +6,5 @@ pub mod observation;
 pub mod second_order;
 
 pub use exact_step::ExactStepper;
-pub use observation::{augmented_matrix, Observation, OutputRow};
+pub use observation::{augmented_matrix, Observation, OutputRow, RowScratch};
 pub use second_order::{SecondOrderSystem, StateSpace};

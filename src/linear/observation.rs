@@ -60,6 +60,33 @@ impl Observation {
     }
 }
 
+/// Room for the products of [`OutputRow::augmented_row`], formed once for the rows of a model.
+#[derive(Clone, Debug)]
+pub struct RowScratch {
+    g: DVector<f64>,
+    n: DVector<f64>,
+    m: DVector<f64>,
+}
+
+impl Default for RowScratch {
+    fn default() -> Self {
+        RowScratch {
+            g: DVector::zeros(0),
+            n: DVector::zeros(0),
+            m: DVector::zeros(0),
+        }
+    }
+}
+
+impl RowScratch {
+    /// Sized for `n` coordinates and `m` inputs.
+    fn fit(&mut self, n: usize, m: usize) {
+        if self.g.len() != n || self.m.len() != m {
+            (self.g, self.n, self.m) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(m));
+        }
+    }
+}
+
 /// One row of y = C_x x + D_h h + D_r r, x = [q; w] (see `second_order`).
 #[derive(Clone, Debug)]
 pub struct OutputRow {
@@ -100,6 +127,54 @@ impl OutputRow {
         let n = b.len();
         self.x.rows_mut(n, n).zip_apply(b, |a, b| *a += b);
         self.h += space.mass_inverse_input_damping.tr_mul(b);
+    }
+
+    /// `OutputRow::new(system, space, o).augmented()`, bit for bit (the same operations in the
+    /// same order), formed in one vector with the products in `scratch` (kept across the rows
+    /// of one model): a few allocations fewer per output at set-up (issue 13).
+    pub fn augmented_row(
+        system: &SecondOrderSystem,
+        space: &StateSpace,
+        o: &Observation,
+        scratch: &mut RowScratch,
+    ) -> DVector<f64> {
+        let (n, m) = (system.dofs(), system.inputs());
+        scratch.fit(n, m);
+        let mut w = DVector::zeros(2 * n + 2 * m);
+        w.rows_mut(0, n).zip_apply(&o.q, |a, b| *a += b);
+        w.rows_mut(2 * n, m).copy_from(&o.h);
+        w.rows_mut(2 * n + m, m).copy_from(&o.hdot);
+        Self::add_velocity_into(&mut w, space, &o.qdot, &mut scratch.m);
+        if o.qddot.iter().any(|v| *v != 0.0) {
+            space.mass_inverse.tr_mul_to(&o.qddot, &mut scratch.g);
+            system.stiffness.tr_mul_to(&scratch.g, &mut scratch.n);
+            w.rows_mut(0, n).zip_apply(&scratch.n, |a, b| *a += -b);
+            system.damping.tr_mul_to(&scratch.g, &mut scratch.n);
+            scratch.n.neg_mut();
+            Self::add_velocity_into(&mut w, space, &scratch.n, &mut scratch.m);
+            system.input_stiffness.tr_mul_to(&scratch.g, &mut scratch.m);
+            w.rows_mut(2 * n, m).zip_apply(&scratch.m, |a, b| *a += b);
+            system.input_damping.tr_mul_to(&scratch.g, &mut scratch.m);
+            w.rows_mut(2 * n + m, m)
+                .zip_apply(&scratch.m, |a, b| *a += b);
+        }
+        w
+    }
+
+    /// [`Self::add_velocity`] on the augmented row `w`, with `product` of the inputs' length.
+    fn add_velocity_into(
+        w: &mut DVector<f64>,
+        space: &StateSpace,
+        b: &DVector<f64>,
+        product: &mut DVector<f64>,
+    ) {
+        if b.iter().all(|v| *v == 0.0) {
+            return;
+        }
+        let (n, m) = (b.len(), product.len());
+        w.rows_mut(n, n).zip_apply(b, |a, b| *a += b);
+        space.mass_inverse_input_damping.tr_mul_to(b, product);
+        w.rows_mut(2 * n, m).zip_apply(&*product, |a, b| *a += b);
     }
 
     /// y for state x and inputs (h, r).
@@ -149,4 +224,42 @@ pub fn augmented_matrix(space: &StateSpace) -> DMatrix<f64> {
     aug.view_mut((nx, nx + m), (m, m))
         .copy_from(&DMatrix::identity(m, m));
     aug
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::dmatrix;
+
+    /// `augmented_row` is `OutputRow::new(..).augmented()` bit for bit, for observations of
+    /// every kind and mixed (accelerations through M^-1, road velocities through the dampers,
+    /// a -0.0 weight), on a coupled two-mass system with two inputs, one scratch for all.
+    #[test]
+    fn augmented_rows_are_the_output_rows_bit_for_bit() {
+        let system = SecondOrderSystem {
+            mass: dmatrix![250.0, -8.0; -8.0, 33.0],
+            damping: dmatrix![2000.0, -2000.0; -2000.0, 2300.0],
+            stiffness: dmatrix![25e3, -25e3; -25e3, 125e3],
+            input_stiffness: dmatrix![0.0, 10.0; 1e5, 0.0],
+            input_damping: dmatrix![40.0, 0.0; 300.0, 70.0],
+        };
+        let space = system.state_space();
+        let zero = || Observation::zero(2, 2);
+        let observations = [
+            zero(),
+            zero().q(0, -0.0),
+            zero().q(1, 1.0).qd(0, 0.3),
+            zero().qdd(0, 1.0),
+            zero().qdd(1, -2.5).qd(1, 7.0).h(0, 1e5).hd(1, -300.0),
+            zero().qdd(0, 0.1).qdd(1, 0.7).q(0, 3.0).h(1, -1.0),
+            zero().h(0, 1.0).q(0, -1.0),
+        ];
+        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let mut scratch = RowScratch::default();
+        for o in &observations {
+            let expected = OutputRow::new(&system, &space, o).augmented();
+            let got = OutputRow::augmented_row(&system, &space, o, &mut scratch);
+            assert_eq!(bits(&got), bits(&expected), "{o:?}");
+        }
+    }
 }

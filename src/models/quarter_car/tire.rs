@@ -219,7 +219,13 @@ impl QuarterCarTire {
 
     /// The reduced tire (Eq. 26.42) assembled with the sprung and unsprung masses.
     pub fn system(&self) -> SecondOrderSystem {
-        let psi = self.modes().truncated(self.mode_count);
+        self.system_of(&self.modes())
+    }
+
+    /// [`Self::system`] with the tire's modes already formed (`self.modes()`: an
+    /// eigen-decomposition, formed once at set-up, issue 13).
+    pub fn system_of(&self, modes: &ComponentModes) -> SecondOrderSystem {
+        let psi = modes.truncated(self.mode_count);
         let t = &self.tire;
         let reduce = |a: DMatrix<f64>| psi.transpose() * a * &psi;
         let (m, k, c) = (
@@ -305,8 +311,8 @@ impl QuarterCarTire {
     }
 
     /// Weights of [z_u, eta] in the last ring's displacement: the last row of Psi.
-    fn contact_row(&self) -> Vec<f64> {
-        let psi = self.modes().truncated(self.mode_count);
+    fn contact_row(&self, modes: &ComponentModes) -> Vec<f64> {
+        let psi = modes.truncated(self.mode_count);
         psi.row(self.tire.ring_count - 1).iter().copied().collect()
     }
 
@@ -319,7 +325,11 @@ impl QuarterCarTire {
     /// so q_last gains r h with r = sum over dropped j of k_0 phi_j,last^2 / kappa_j.
     /// r = 0 when all modes are kept (Remark 26.8); for Example 26.5 with one mode, r = 1/6.
     pub fn contact_residual(&self) -> f64 {
-        let modes = self.modes();
+        self.contact_residual_of(&self.modes())
+    }
+
+    /// [`Self::contact_residual`] with the tire's modes already formed.
+    pub fn contact_residual_of(&self, modes: &ComponentModes) -> f64 {
         let k22 = self.tire.link_matrix(self.tire.ring_stiffness);
         let internal = self.tire.ring_count - 1;
         let k22 = k22.view((1, 1), (internal, internal));
@@ -335,8 +345,13 @@ impl QuarterCarTire {
     /// q_last = Psi_last . [z_u, eta] (Eq. 26.41) + r h (the dropped modes' static
     /// correction, [`Self::contact_residual`]): the ring touching the road.
     pub fn contact_displacement(&self) -> Observation {
-        let mut o = self.observe().h(0, self.contact_residual());
-        for (j, w) in self.contact_row().into_iter().enumerate() {
+        self.contact_displacement_of(&self.modes())
+    }
+
+    /// [`Self::contact_displacement`] with the tire's modes already formed.
+    pub fn contact_displacement_of(&self, modes: &ComponentModes) -> Observation {
+        let mut o = self.observe().h(0, self.contact_residual_of(modes));
+        for (j, w) in self.contact_row(modes).into_iter().enumerate() {
             o = o.q(U + j, w);
         }
         o
@@ -350,10 +365,15 @@ impl QuarterCarTire {
     /// k_0 (h - q_last) + c_0 (h' - q_last'): force of the road on the last ring, with q_last
     /// as in [`Self::contact_displacement`].
     pub fn tire_force(&self) -> Observation {
+        self.tire_force_of(&self.modes())
+    }
+
+    /// [`Self::tire_force`] with the tire's modes already formed.
+    pub fn tire_force_of(&self, modes: &ComponentModes) -> Observation {
         let (k0, c0) = (self.tire.ring_stiffness, self.tire.ring_damping);
-        let keep = 1.0 - self.contact_residual();
+        let keep = 1.0 - self.contact_residual_of(modes);
         let mut o = self.observe().h(0, k0 * keep).hd(0, c0 * keep);
-        for (j, w) in self.contact_row().into_iter().enumerate() {
+        for (j, w) in self.contact_row(modes).into_iter().enumerate() {
             o = o.q(U + j, -k0 * w).qd(U + j, -c0 * w);
         }
         o
