@@ -9,7 +9,9 @@
  * (e.g. the nonlinear variants: QuarterCar2DOF's bump_stop.stiffness, 208=1e7), and
  * rate=<vr> drives the road of benches/nonlinear instead of the sawtooth: <input vr> its height,
  * <vr> its rate, a random slope from the same generator (fmi2SetReal counts then include both
- * calls). Without them the default cycle above. */
+ * calls); mask=<bits> makes only some calls of the cycle (1 fmi2SetReal, 2 fmi2DoStep,
+ * 4 fmi2GetReal; 0 none: the loop alone), for whole-program counts per call without symbols
+ * (scripts/callgrind.sh). Without them the default cycle above. */
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,12 +30,13 @@ int main(int argc,char**argv){
   CB cb={(void*)logger,0,0,0,0};
   C c=inst("p",1,guid,"file:///tmp",&cb,0,0);
   if(!c){fprintf(stderr,"inst failed\n");return 1;}
-  int rate=-1;
+  int rate=-1, mask=7;
   for(int a=6;a<argc;a++){
     unsigned p; double v;
     if(sscanf(argv[a],"rate=%u",&p)==1) rate=(int)p;
+    else if(sscanf(argv[a],"mask=%u",&p)==1) mask=(int)p;
     else if(sscanf(argv[a],"%u=%lf",&p,&v)==2){ if(set(c,&p,1,&v)){fprintf(stderr,"set %s failed\n",argv[a]);return 1;} }
-    else {fprintf(stderr,"argument %s: <vr>=<value> or rate=<vr>\n",argv[a]);return 1;}
+    else {fprintf(stderr,"argument %s: <vr>=<value>, rate=<vr> or mask=<bits>\n",argv[a]);return 1;}
   }
   setup(c,0,0,0,0,0); enter(c); exit_(c);
   double t=0,y=0,s=0; int st=0;
@@ -41,7 +44,10 @@ int main(int argc,char**argv){
   for(long k=0;k<n;k++){ double v=0.01*((k&255)/256.0), slope=0;
     if(rate>=0){ seed=seed*6364136223846793005ULL+1442695040888963407ULL;
       slope=((double)(seed>>11)/9007199254740992.0-0.5)*0.4-height*2.0; v=height; }
-    st|=set(c,&in,1,&v);
-    if(rate>=0){ unsigned r=(unsigned)rate; st|=set(c,&r,1,&slope); height+=slope*1e-3; }
-    st|=step(c,t,1e-3,1); st|=get(c,&out,1,&y); s+=y; t+=1e-3;}
+    if(mask&1) st|=set(c,&in,1,&v);
+    if(rate>=0&&(mask&1)){ unsigned r=(unsigned)rate; st|=set(c,&r,1,&slope); }
+    if(rate>=0) height+=slope*1e-3;
+    if(mask&2) st|=step(c,t,1e-3,1);
+    if(mask&4) st|=get(c,&out,1,&y);
+    s+=y; t+=1e-3;}
   printf("status %d sum %g\n",st,s); return 0;}
