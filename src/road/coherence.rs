@@ -31,19 +31,38 @@ pub fn isotropic(w: f64, n: f64, track: f64) -> f64 {
 /// (step 0.1: the error is of order e^(−π²/(4h)) ≈ e^(−25) relative, Trefethen & Weideman,
 /// SIAM Review 56(3), 2014).
 pub fn bessel_k(nu: f64, z: f64) -> f64 {
-    let h = 0.1;
     let mut sum = 0.5 * libm::exp(-z);
     let mut k = 1;
     loop {
-        let t = k as f64 * h;
-        let term = libm::exp(-z * libm::cosh(t)) * libm::cosh(nu * t);
+        let t = k as f64 * STEP;
+        let cosh_t = cosh_node(k, t);
+        let term = libm::exp(-z * cosh_t) * libm::cosh(nu * t);
         sum += term;
-        if z * libm::cosh(t) > 750.0 || (term < 1e-18 * sum && z * libm::cosh(t) > 40.0) {
+        if z * cosh_t > 750.0 || (term < 1e-18 * sum && z * cosh_t > 40.0) {
             break;
         }
         k += 1;
     }
-    sum * h
+    sum * STEP
+}
+
+/// The trapezoidal step h of [`bessel_k`].
+const STEP: f64 = 0.1;
+
+/// Nodes t_k = k h whose cosh is kept (t up to 25.6: z cosh t > 750 there for z > 1e-8).
+const KEPT_NODES: usize = 256;
+
+/// cosh(t_k), t = k h: the same for every ν and z, so formed once per process for the first
+/// `KEPT_NODES` nodes (the same `libm` call on the same argument: the same bits). They were
+/// formed three times per node and per call, most of a random road's set-up (issue 13).
+fn cosh_node(k: usize, t: f64) -> f64 {
+    static KEPT: std::sync::OnceLock<Box<[f64]>> = std::sync::OnceLock::new();
+    let kept = KEPT.get_or_init(|| {
+        (0..KEPT_NODES)
+            .map(|k| libm::cosh(k as f64 * STEP))
+            .collect()
+    });
+    kept.get(k).copied().unwrap_or_else(|| libm::cosh(t))
 }
 
 #[cfg(test)]

@@ -17,12 +17,15 @@ pub fn inverse_dft(x: &mut [Complex]) {
     while len <= n {
         let half = len / 2;
         let twiddles = twiddles(len);
-        for start in (0..n).step_by(len) {
-            for (k, w) in twiddles.iter().enumerate() {
-                let (a, b) = (x[start + k], x[start + k + half]);
-                let t = (w.0 * b.0 - w.1 * b.1, w.0 * b.1 + w.1 * b.0);
-                x[start + k] = (a.0 + t.0, a.1 + t.1);
-                x[start + k + half] = (a.0 - t.0, a.1 - t.1);
+        // The butterflies of each block as zipped halves (no index checks; the same
+        // operations in the same order as indexing x[start + k], x[start + k + half]).
+        for block in x.chunks_exact_mut(len) {
+            let (low, high) = block.split_at_mut(half);
+            for ((a, b), w) in low.iter_mut().zip(high.iter_mut()).zip(twiddles.iter()) {
+                let (p, q) = (*a, *b);
+                let t = (w.0 * q.0 - w.1 * q.1, w.0 * q.1 + w.1 * q.0);
+                *a = (p.0 + t.0, p.1 + t.1);
+                *b = (p.0 - t.0, p.1 - t.1);
             }
         }
         len *= 2;
