@@ -826,6 +826,42 @@ mod comfort_tests {
         assert!(on.restore_state(&saved).is_ok());
     }
 
+    /// With the statistics off nothing of them is kept (issue 13), and every comfort output
+    /// still reads 0 with partial derivatives 0 and no time derivative (as when the figures
+    /// were kept); a parameter is still no output. On, the figures are kept and read.
+    #[test]
+    fn comfort_outputs_off_read_zero_and_keep_nothing() {
+        let (off, on) = (slave(false, 25e3), slave(true, 25e3));
+        assert!(off.comfort.is_none() && off.comfort_figures.is_empty());
+        assert!(!on.comfort_figures.is_empty());
+        let mut current = DESCRIPTION.start_values();
+        current[DESCRIPTION.slot(vr::ROAD_H).unwrap()] = 0.02;
+        current[DESCRIPTION.slot(vr::ROAD_H_DOT).unwrap()] = -0.3;
+        let derivatives = vec![None; current.len()];
+        let inputs = Inputs {
+            description: &DESCRIPTION,
+            values: &current,
+            derivatives: &derivatives,
+            rate_of: QuarterCar1DofFmu::road(),
+        };
+        for output in [
+            vr::COMFORT_BODY_A_W_RMS,
+            vr::COMFORT_BODY_MTVV,
+            vr::TIRE_LOAD_MIN,
+        ] {
+            assert_eq!(off.evaluate(output, &inputs).map(f64::to_bits), Some(0));
+            assert_eq!(
+                off.partial_derivative(output, vr::ROAD_H, &inputs),
+                Some(0.0)
+            );
+            assert_eq!(off.output_derivative(output, 1, &inputs), None);
+            assert_eq!(off.output_derivative(output, 2, &inputs), None);
+            assert!(on.evaluate(output, &inputs).is_some_and(f64::is_finite));
+        }
+        assert_eq!(off.evaluate(vr::SPRING_STIFFNESS, &inputs), None);
+        assert_eq!(on.evaluate(vr::SPRING_STIFFNESS, &inputs), None);
+    }
+
     /// Non-finite road inputs, bad steps, and steps far too long for a stiff model (1e9 N/m on
     /// 250 kg: ρ ~ 2e3 1/s, so 1e3 s needs ~2e6 sub-intervals) are refused, state unchanged.
     #[test]
