@@ -267,9 +267,10 @@ impl SubBand {
             );
             spectrum[k] = (left, right);
         }
-        let mut out: [Vec<[f64; 3]>; 2] = [vec![[0.0; 3]; n], vec![[0.0; 3]; n]];
-        for order in 0..3 {
-            let mut buffer = vec![(0.0, 0.0); n];
+        // The three transforms in three zeroed blocks of one buffer, then both tracks' samples
+        // written once (no zeroed copies to fill in: set-up, issue 13).
+        let mut samples = vec![(0.0, 0.0); 3 * n];
+        for (order, buffer) in samples.chunks_exact_mut(n).enumerate() {
             for (k, &(left, right)) in spectrum.iter().enumerate().skip(1) {
                 let w = 2.0 * PI * k as f64 / length;
                 let factor = [(1.0, 0.0), (0.0, w), (-w * w, 0.0)][order];
@@ -279,13 +280,18 @@ impl SubBand {
                 buffer[k] = (lh.0 - rh.1, lh.1 + rh.0);
                 buffer[n - k] = (lh.0 + rh.1, -lh.1 + rh.0);
             }
-            inverse_dft(&mut buffer);
-            for (j, v) in buffer.iter().enumerate() {
-                out[0][j][order] = v.0;
-                out[1][j][order] = v.1;
-            }
+            inverse_dft(buffer);
         }
-        Segment { tracks: out }
+        let (h, rest) = samples.split_at(n);
+        let (slope, curvature) = rest.split_at(n);
+        let track = |part: fn(&Complex) -> f64| -> Vec<[f64; 3]> {
+            (0..n)
+                .map(|j| [part(&h[j]), part(&slope[j]), part(&curvature[j])])
+                .collect()
+        };
+        Segment {
+            tracks: [track(|v| v.0), track(|v| v.1)],
+        }
     }
 }
 
