@@ -194,8 +194,8 @@ pub fn configured<S: Slave>(
         strings,
         resources,
     };
-    let slave = S::configure(&view, tolerance)?;
-    for (vr, value) in slave.calculated_parameters() {
+    let mut slave = S::configure(&view, tolerance)?;
+    for (vr, value) in slave.take_calculated_parameters() {
         if let Some(slot) = S::description().slot(vr) {
             values[slot] = value;
         }

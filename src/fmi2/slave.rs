@@ -177,8 +177,10 @@ pub trait Slave: Sized + 'static {
     /// The message names the offending parameter when the values are not physical.
     fn configure(values: &Values, tolerance: Option<f64>) -> Result<Self, String>;
 
-    /// Values of the calculated parameters, as (value reference, value).
-    fn calculated_parameters(&self) -> Vec<(u32, f64)>;
+    /// Values of the calculated parameters, as (value reference, value), handed over once
+    /// right after `configure` (the layer keeps them with the other values; the slave need not
+    /// hold them any longer: less memory per instance). Later calls may return nothing.
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)>;
 
     /// Value of output or local `vr` at the current time. `None` if `vr` is not one.
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64>;

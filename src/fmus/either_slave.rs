@@ -13,9 +13,12 @@ pub trait Choice: 'static {
     fn first(values: &Values) -> bool;
 }
 
+/// The second implementation is boxed: it is the integrated (ODE) path of the nonlinear and
+/// degenerate variants, larger than the exact linear one, which would otherwise size every
+/// instance (issue 13: about 0.8 KiB per HalfCarPitch4DOF instance).
 pub enum EitherSlave<A: Slave, B: Slave, C: Choice> {
     First(A, PhantomData<C>),
-    Second(B),
+    Second(Box<B>),
 }
 
 macro_rules! both {
@@ -44,12 +47,14 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
                 PhantomData,
             ))
         } else {
-            Ok(EitherSlave::Second(B::configure(values, tolerance)?))
+            Ok(EitherSlave::Second(Box::new(B::configure(
+                values, tolerance,
+            )?)))
         }
     }
 
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        both!(self, s => s.calculated_parameters())
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)> {
+        both!(self, s => s.take_calculated_parameters())
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {

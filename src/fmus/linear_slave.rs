@@ -493,8 +493,8 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         })
     }
 
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        self.calculated.to_vec()
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)> {
+        std::mem::take(&mut self.calculated).into_vec()
     }
 
     /// One output: its row against x and the road lines directly (no z gathered), summed in

@@ -285,8 +285,8 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         })
     }
 
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        self.calculated.clone()
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)> {
+        std::mem::take(&mut self.calculated)
     }
 
     fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {

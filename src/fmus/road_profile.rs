@@ -337,7 +337,7 @@ impl Slave for RoadProfileFmu {
         Ok(slave)
     }
 
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)> {
         Vec::new()
     }
 

@@ -291,8 +291,8 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
         })
     }
 
-    fn calculated_parameters(&self) -> Vec<(u32, f64)> {
-        self.inner.calculated_parameters()
+    fn take_calculated_parameters(&mut self) -> Vec<(u32, f64)> {
+        self.inner.take_calculated_parameters()
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
