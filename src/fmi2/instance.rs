@@ -437,8 +437,12 @@ impl<S: Slave> Instance<S> {
     /// The input in `slot` has no derivative set any more.
     #[inline(always)]
     fn clear_derivative(&mut self, slot: usize) {
+        // Written only when one was set: the common call only reads (no cache line of this
+        // small block is dirtied, which another instance's block may share: two threads).
         if let Some(derivative) = self.derivatives.get_mut(slot) {
-            *derivative = None;
+            if derivative.is_some() {
+                *derivative = None;
+            }
         }
     }
 

@@ -37,7 +37,7 @@
 use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
-use crate::fmi2::slave::{Inputs, Slave, Values};
+use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
 use crate::integrate::{integrate_hybrid, Dopri5, ExponentialStepper, SemiLinear, Tolerances};
 pub use crate::integrate::{OdeModel, Road};
 
@@ -144,6 +144,9 @@ pub struct OdeSlave<B: OdeBinding> {
     x: Vec<f64>,
     /// The state at the start of the step in progress, to roll a failed step back.
     x_before: Vec<f64>,
+    /// Slots of each road input and of its rate, in the order of `B::road()` (resolved once:
+    /// no value-reference lookups per call).
+    road_slots: Box<[LineSlots]>,
     _binding: PhantomData<B>,
 }
 
@@ -158,15 +161,14 @@ impl<B: OdeBinding> OdeSlave<B> {
 
     /// Road values and slopes at the current time (at most [`MAX_ROAD_INPUTS`], checked by
     /// `configure`).
-    fn road(inputs: &Inputs) -> RoadLines {
+    fn road(&self, inputs: &Inputs) -> RoadLines {
         let mut lines = RoadLines {
             value: [0.0; MAX_ROAD_INPUTS],
             slope: [0.0; MAX_ROAD_INPUTS],
-            len: B::road().len(),
+            len: self.road_slots.len(),
         };
-        for (j, (u, _)) in B::road().iter().enumerate() {
-            lines.value[j] = inputs.value(*u);
-            lines.slope[j] = inputs.slope(*u);
+        for (j, slots) in self.road_slots.iter().enumerate() {
+            (lines.value[j], lines.slope[j]) = inputs.line_at(*slots);
         }
         lines
     }
@@ -217,7 +219,7 @@ impl<B: OdeBinding> OdeSlave<B> {
 
     /// d y / d u_j (`slope` false) or d y / d r_j (`slope` true) by a central difference.
     fn input_partial(&self, o: OutputOf<B::Model>, j: usize, slope: bool, inputs: &Inputs) -> f64 {
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         let base = if slope {
             lines.slope[j]
         } else {
@@ -281,6 +283,10 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
             t: 0.0,
             x_before: setup.x0.clone(),
             x: setup.x0,
+            road_slots: B::road()
+                .iter()
+                .map(|(h, rate)| values.line_slots(*h, *rate))
+                .collect(),
             _binding: PhantomData,
         })
     }
@@ -290,7 +296,7 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     }
 
     fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         let road = Road {
             value: lines.value(),
             slope: lines.slope(),
@@ -300,13 +306,13 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         let o = self.lookup(vr)?;
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         Some(self.value(o, self.t, &self.x, lines.value(), lines.slope()))
     }
 
     /// The road lines once for all `vrs`.
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         for (vr, out) in vrs.iter().zip(out.iter_mut()) {
             match self.lookup(*vr) {
                 Some(o) => *out = self.value(o, self.t, &self.x, lines.value(), lines.slope()),
@@ -319,7 +325,7 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     /// A transaction: on failure the state and the step-size memory are those of the step's
     /// start, not the integrator's last accepted point inside the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         let (u0, r) = (lines.value(), lines.slope());
         if let (Some(stepper), Some(split)) =
             (self.exponential.as_mut(), B::semilinear(&self.model))
@@ -373,7 +379,7 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
         let o = self.lookup(vr)?;
-        let lines = Self::road(inputs);
+        let lines = self.road(inputs);
         let (u, r) = (lines.value(), lines.slope());
         let road = Road { value: u, slope: r };
         if let Some(d) = self
