@@ -660,21 +660,31 @@ mod tests {
     use crate::fmus::quarter_car_2dof::QuarterCar2DofFmu;
     use crate::generated::QuarterCar2DOF::{vr, DESCRIPTION};
 
+    /// The values of `start` as a binding sees them.
+    fn view(start: &[f64]) -> Values<'_> {
+        Values {
+            description: &DESCRIPTION,
+            values: start,
+            strings: &[],
+            resources: None,
+        }
+    }
+
+    /// QuarterCar2DOF's start values and its linear slave configured from them.
+    fn configured_at_start() -> (Vec<f64>, LinearSlave<QuarterCar2DofFmu>) {
+        let start = DESCRIPTION.start_values();
+        let slave = LinearSlave::configure(&view(&start), None).unwrap();
+        (start, slave)
+    }
+
     /// The packed output rows give what `OutputRow::value` gives for every output and local,
     /// for a state away from rest and a road line given by its rate input and, after that, by
     /// an input derivative. Tolerance: round-off of a 6-term dot product of O(1e5) terms.
     #[test]
     fn packed_rows_evaluate_as_output_rows() {
-        let start = DESCRIPTION.start_values();
-        let values = Values {
-            description: &DESCRIPTION,
-            values: &start,
-            strings: &[],
-            resources: None,
-        };
-        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        let (start, mut slave) = configured_at_start();
         slave.x.copy_from_slice(&[0.01, -0.02, 3.0, -0.4]);
-        let setup = QuarterCar2DofFmu::build(&values).unwrap();
+        let setup = QuarterCar2DofFmu::build(&view(&start)).unwrap();
         let space = setup.system.state_space();
         let mut current = start.clone();
         let h = DESCRIPTION.slot(vr::ROAD_H).unwrap();
@@ -706,14 +716,7 @@ mod tests {
     /// finite, so the layer checks every output.
     #[test]
     fn a_step_bounds_its_outputs_and_is_undone_bit_for_bit() {
-        let start = DESCRIPTION.start_values();
-        let values = Values {
-            description: &DESCRIPTION,
-            values: &start,
-            strings: &[],
-            resources: None,
-        };
-        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        let (start, mut slave) = configured_at_start();
         assert!(slave.undoes_steps());
         let derivatives = vec![None; DESCRIPTION.input_slots()];
         let inputs = Inputs {
@@ -742,14 +745,7 @@ mod tests {
     /// products of O(1e4) terms.
     #[test]
     fn derivative_rows_formed_on_demand_follow_the_kinematics() {
-        let start = DESCRIPTION.start_values();
-        let values = Values {
-            description: &DESCRIPTION,
-            values: &start,
-            strings: &[],
-            resources: None,
-        };
-        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        let (start, mut slave) = configured_at_start();
         slave.x.copy_from_slice(&[0.01, -0.02, 0.3, -0.4]);
         let mut current = start.clone();
         current[DESCRIPTION.slot(vr::ROAD_H).unwrap()] = 0.03;
@@ -783,14 +779,7 @@ mod tests {
     /// the outputs are evaluated as before.
     #[test]
     fn the_output_bound_never_calls_a_non_finite_output_finite() {
-        let start = DESCRIPTION.start_values();
-        let values = Values {
-            description: &DESCRIPTION,
-            values: &start,
-            strings: &[],
-            resources: None,
-        };
-        let mut slave = LinearSlave::<QuarterCar2DofFmu>::configure(&values, None).unwrap();
+        let (start, mut slave) = configured_at_start();
         let derivatives = vec![None; start.len()];
         let inputs = Inputs {
             description: &DESCRIPTION,

@@ -229,20 +229,13 @@ pub fn augmented_matrix(space: &StateSpace) -> DMatrix<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::dmatrix;
 
     /// `augmented_row` is `OutputRow::new(..).augmented()` bit for bit, for observations of
     /// every kind and mixed (accelerations through M^-1, road velocities through the dampers,
     /// a -0.0 weight), on a coupled two-mass system with two inputs, one scratch for all.
     #[test]
     fn augmented_rows_are_the_output_rows_bit_for_bit() {
-        let system = SecondOrderSystem {
-            mass: dmatrix![250.0, -8.0; -8.0, 33.0],
-            damping: dmatrix![2000.0, -2000.0; -2000.0, 2300.0],
-            stiffness: dmatrix![25e3, -25e3; -25e3, 125e3],
-            input_stiffness: dmatrix![0.0, 10.0; 1e5, 0.0],
-            input_damping: dmatrix![40.0, 0.0; 300.0, 70.0],
-        };
+        let system = crate::linear::second_order::coupled_two_mass();
         let space = system.state_space();
         let zero = || Observation::zero(2, 2);
         let observations = [

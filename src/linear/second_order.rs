@@ -165,24 +165,31 @@ impl SecondOrderSystem {
     }
 }
 
+/// A coupled two-mass system with two road inputs, road damping on both and an off-diagonal
+/// mass matrix: the tests' case away from the chapter's diagonal ones.
+#[cfg(test)]
+pub(crate) fn coupled_two_mass() -> SecondOrderSystem {
+    use nalgebra::dmatrix;
+    SecondOrderSystem {
+        mass: dmatrix![250.0, -8.0; -8.0, 33.0],
+        damping: dmatrix![2000.0, -2000.0; -2000.0, 2300.0],
+        stiffness: dmatrix![25e3, -25e3; -25e3, 125e3],
+        input_stiffness: dmatrix![0.0, 10.0; 1e5, 0.0],
+        input_damping: dmatrix![40.0, 0.0; 300.0, 70.0],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::linear::{Observation, OutputRow};
-    use nalgebra::dmatrix;
 
     /// state_from and the output rows are inverse: q and q' read back from x = [q; w] for a
     /// coupled mass matrix and road damping on both inputs (the old p = M q' - F_hdot h form
     /// reads back q' = M q' - ... instead). Tolerance: round-off of a 2x2 solve.
     #[test]
     fn velocities_read_back_from_the_state() {
-        let system = SecondOrderSystem {
-            mass: dmatrix![250.0, -8.0; -8.0, 33.0],
-            damping: dmatrix![2000.0, -2000.0; -2000.0, 2300.0],
-            stiffness: dmatrix![25e3, -25e3; -25e3, 125e3],
-            input_stiffness: dmatrix![0.0, 10.0; 1e5, 0.0],
-            input_damping: dmatrix![40.0, 0.0; 300.0, 70.0],
-        };
+        let system = coupled_two_mass();
         let space = system.state_space();
         let (q, qdot) = (dvector(&[0.01, -0.02]), dvector(&[0.3, -0.7]));
         let (h, r) = ([0.02, -0.05], [0.4, 1.1]);

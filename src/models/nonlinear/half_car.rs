@@ -26,7 +26,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use super::contact::UnilateralTire;
-use super::quarter_car::Suspension;
+use super::quarter_car::{flag, Suspension};
 use crate::integrate::Road;
 use crate::models::checks::{non_negative, positive};
 use crate::models::half_car::PitchBody;
@@ -135,18 +135,6 @@ pub(super) struct Forces {
     pub suspension: [f64; 2],
     pub friction: [f64; 2],
     pub tire: [f64; 2],
-}
-
-pub(super) fn flag(x: f64) -> bool {
-    x > 0.5
-}
-
-pub(super) fn bit(b: bool) -> f64 {
-    if b {
-        1.0
-    } else {
-        0.0
-    }
 }
 
 impl NonlinearHalfCar {

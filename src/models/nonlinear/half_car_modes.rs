@@ -4,9 +4,10 @@
 //! outputs.
 
 use super::half_car::{
-    airborne, bit, flag, mode, wheel, NonlinearHalfCar, Output, BUMP, CONTACT, DIMENSION,
-    DISSIPATED, REBOUND, SIDE, STICK, THETA, THETA_RATE, V_S, Z_S,
+    airborne, mode, wheel, NonlinearHalfCar, Output, BUMP, CONTACT, DIMENSION, DISSIPATED, REBOUND,
+    SIDE, STICK, THETA, THETA_RATE, V_S, Z_S,
 };
+use super::quarter_car::{bit, flag};
 use crate::integrate::{OdeModel, Road};
 
 /// Switching functions of axle j: 4 j + these.

@@ -119,11 +119,13 @@ pub(super) struct Kinematics {
     pub tire_v: f64,
 }
 
-fn flag(x: f64) -> bool {
+/// A mode component of the state as a flag (stored as 0 or 1).
+pub(super) fn flag(x: f64) -> bool {
     x > 0.5
 }
 
-fn bit(b: bool) -> f64 {
+/// A flag as a mode component or a Boolean output value.
+pub(super) fn bit(b: bool) -> f64 {
     if b {
         1.0
     } else {
