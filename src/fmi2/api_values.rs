@@ -98,11 +98,7 @@ unsafe fn set<S: Slave, T: Copy + std::fmt::Display>(
                 let values = slice(values, n, "value")?;
                 // The hot path: inputs of this type, in [min, max], of ordinary magnitude
                 // (settable in every state `require` let through): one table load each.
-                if plain_input_writes::<S, T>(kind, vrs, values, convert) {
-                    for (vr, value) in vrs.iter().zip(values) {
-                        let slot = S::description().access[*vr as usize].slot as usize;
-                        inst.write_input(slot, convert(*value));
-                    }
+                if write_plain_inputs(inst, kind, vrs, values, convert) {
                     return Ok(Status::Ok);
                 }
                 set_checked(inst, kind, vrs, values, convert)
@@ -126,6 +122,28 @@ fn plain_input_writes<S: Slave, T: Copy>(
             .access(*vr)
             .is_some_and(|a| a.plain_input_write(kind, convert(*value), HUGE_INPUT))
     })
+}
+
+/// Writes every value if each goes to an input of `kind`, in its [min, max] and of ordinary
+/// magnitude (the set call's common case: one table load each); else writes nothing and
+/// returns false. Panic-free (the fast lane's, `guard::fast`); the caller checked the state.
+#[inline(always)]
+fn write_plain_inputs<S: Slave, T: Copy>(
+    inst: &mut Instance<S>,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+    convert: impl Fn(T) -> f64 + Copy,
+) -> bool {
+    if !plain_input_writes::<S, T>(kind, vrs, values, convert) {
+        return false;
+    }
+    for (vr, value) in vrs.iter().zip(values) {
+        if let Some(access) = S::description().access(*vr) {
+            inst.write_input(access.slot as usize, convert(*value));
+        }
+    }
+    true
 }
 
 /// A set call beyond the hot path: every check with its message (a refusal changes nothing),
@@ -286,17 +304,8 @@ unsafe fn get_real_full<S: Slave>(
                 inst.require("fmi2GetReal", phase::READABLE)?;
                 let vrs = slice(vr, n, "vr")?;
                 let out = slice_mut(value, n, "value")?;
-                // The usual call, a master reading outputs: all of them in one pass of the slave, which
-                // evaluates only Real outputs and locals (checked when it was configured) and
-                // Boolean outputs, which the loop below refuses.
-                if let Some(slave) = inst.slave.as_ref() {
-                    let booleans = S::description().names_boolean_output(vrs);
-                    if !booleans && slave.evaluate_into(vrs, &inst.inputs(), out) {
-                        finite(inst, vrs, out)?;
-                        log_results(inst, out);
-                        return Ok(Status::Ok);
-                    }
-                }
+                // (the usual call, Real outputs of a configured slave, took the fast lane
+                // unless logCalls is on: every variable is read on its own here)
                 inst.prepare_reads(vrs)?;
                 let inputs = inst.inputs();
                 for (vr, out) in vrs.iter().zip(out.iter_mut()) {
@@ -387,18 +396,12 @@ fn set_real_lane<S: Slave>(inst: &mut Instance<S>, vrs: &[u32], values: &[f64]) 
         if !(plain && inst.phase.is_in(phase::SETTABLE)) {
             return None;
         }
-        inst.write_input_lane(access.slot as usize, *value);
+        inst.write_input(access.slot as usize, *value);
         return Some(Status::Ok);
     }
-    let plain = plain_input_writes::<S, f64>(Kind::Real, vrs, values, |v| v);
-    if !(plain && inst.phase.is_in(phase::SETTABLE)) {
-        return None;
-    }
-    for (vr, value) in vrs.iter().zip(values) {
-        let slot = S::description().access(*vr)?.slot as usize;
-        inst.write_input_lane(slot, *value);
-    }
-    Some(Status::Ok)
+    let written = inst.phase.is_in(phase::SETTABLE)
+        && write_plain_inputs(inst, Kind::Real, vrs, values, |v| v);
+    written.then_some(Status::Ok)
 }
 
 /// # Safety

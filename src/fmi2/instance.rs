@@ -417,17 +417,11 @@ impl<S: Slave> Instance<S> {
     }
 
     /// Writes a checked value of the input in `slot` (its derivative set by
-    /// fmi2SetRealInputDerivatives no longer applies).
+    /// fmi2SetRealInputDerivatives no longer applies). Without a bounds check that could panic
+    /// (the fast lane, `guard::fast`): `slot` comes from the generated access table, so it is
+    /// always in range.
     #[inline(always)]
     pub fn write_input(&mut self, slot: usize, value: f64) {
-        self.values[slot] = value;
-        self.clear_derivative(slot);
-    }
-
-    /// `write_input` without a bounds check that could panic (the fast lane, `guard::fast`):
-    /// `slot` comes from the generated access table, so it is always in range.
-    #[inline(always)]
-    pub fn write_input_lane(&mut self, slot: usize, value: f64) {
         if let Some(v) = self.values.get_mut(slot) {
             *v = value;
         }

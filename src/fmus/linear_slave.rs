@@ -247,6 +247,16 @@ impl<B: LinearBinding> LinearSlave<B> {
         })
     }
 
+    /// Whether every output row is finite with the current state and the road `lines`
+    /// (h_j, r_j): bounded by `output_bound * sum |z_i|` over z = [x; h; r] (the sum is at
+    /// least the largest entry, and NaN or infinite if one is).
+    #[inline]
+    fn bounded_with(&self, lines: impl Iterator<Item = (f64, f64)>) -> bool {
+        let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
+        let z = lines.fold(x, |s, (h, r)| s + h.abs() + r.abs());
+        z.is_finite() && z * self.output_bound <= FINITE_BOUND
+    }
+
     /// Comfort output `vr` with z = [x; h; r] (`width` long); 0 when the statistics are off.
     fn comfort_value(&self, vr: u32, z: &[f64], width: usize) -> Option<f64> {
         if !self.is_comfort_output(vr) {
@@ -530,13 +540,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         if self.comfort.is_some() {
             return false;
         }
-        // Sum of |z_i| over z = [x; h; r] (at least the largest; NaN or infinite if one is).
-        let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
-        let z = self.road.iter().fold(x, |s, slots| {
-            let (h, r) = inputs.line_at(*slots);
-            s + h.abs() + r.abs()
-        });
-        z.is_finite() && z * self.output_bound <= FINITE_BOUND
+        self.bounded_with(self.road.iter().map(|slots| inputs.line_at(*slots)))
     }
 
     #[inline]
@@ -555,12 +559,10 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
             Some(run) => return run.advance(&mut self.x, h, r, dt),
         }
         // The outputs' bound at the step's end, with the inputs where the layer moves them.
-        let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
-        let z = self.road[..m].iter().fold(x, |s, slots| {
-            let (h, r) = inputs.line_at_end(*slots, dt);
-            s + h.abs() + r.abs()
-        });
-        self.stepped_finite = z.is_finite() && z * self.output_bound <= FINITE_BOUND;
+        let ends = self.road[..m]
+            .iter()
+            .map(|slots| inputs.line_at_end(*slots, dt));
+        self.stepped_finite = self.bounded_with(ends);
         Ok(())
     }
 
