@@ -574,20 +574,9 @@ fn rust_module(id: &str, guid: &str, xml: &str, vars: &[Var], step: f64) -> Stri
         strings.join(", ")
     )
     .unwrap();
-    let booleans: Vec<String> = vars
-        .iter()
-        .filter(|v| v.kind == "Boolean" && v.causality == "output")
-        .map(|v| v.vr.to_string())
-        .collect();
     writeln!(
         m,
-        "    pub static BOOLEAN_OUTPUTS: &[u32] = &[{}];",
-        booleans.join(", ")
-    )
-    .unwrap();
-    writeln!(
-        m,
-        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, marker: {marker:#018x}, xml: XML, variables: VARIABLES, slot_of_vr: SLOT_OF_VR, access: ACCESS, computed_reals: COMPUTED_REALS, default_step_size: {step:?}, string_starts: STRING_STARTS, boolean_outputs: BOOLEAN_OUTPUTS }};\n}}\n"
+        "    pub static DESCRIPTION: ModelDescription = ModelDescription {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, marker: {marker:#018x}, xml: XML, variables: VARIABLES, slot_of_vr: SLOT_OF_VR, access: ACCESS, computed_reals: COMPUTED_REALS, default_step_size: {step:?}, string_starts: STRING_STARTS }};\n}}\n"
     )
     .unwrap();
     m

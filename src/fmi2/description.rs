@@ -129,9 +129,6 @@ pub struct ModelDescription {
     pub default_step_size: f64,
     /// (value reference, start) of every String variable.
     pub string_starts: &'static [(u32, &'static str)],
-    /// Value references of the Boolean outputs (evaluated by the slave as 0 or 1, served by
-    /// fmi2GetBoolean and refused by fmi2GetReal).
-    pub boolean_outputs: &'static [u32],
 }
 
 impl ModelDescription {
@@ -170,13 +167,6 @@ impl ModelDescription {
             }
         }
         Ok(())
-    }
-
-    /// Whether one of `vrs` is a Boolean output (which fmi2GetReal must refuse although the
-    /// slave evaluates it). One test of an empty list for a model without Boolean outputs.
-    #[inline]
-    pub fn names_boolean_output(&self, vrs: &[u32]) -> bool {
-        !self.boolean_outputs.is_empty() && vrs.iter().any(|vr| self.boolean_outputs.contains(vr))
     }
 
     /// Slots below this hold every Real input: the layer keeps input derivatives

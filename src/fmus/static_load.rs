@@ -25,12 +25,10 @@ pub struct PlusStatic<S: Slave, L: StaticLoads> {
 const SAFE_CONSTANT: f64 = 1e290;
 
 impl<S: Slave, L: StaticLoads> PlusStatic<S, L> {
+    /// The constant added to output `vr`, if any.
     #[inline]
-    fn constant(&self, vr: u32) -> f64 {
-        self.loads
-            .iter()
-            .find(|(v, _)| *v == vr)
-            .map_or(0.0, |(_, c)| *c)
+    fn constant(&self, vr: u32) -> Option<f64> {
+        self.loads.iter().find(|(v, _)| *v == vr).map(|(_, c)| *c)
     }
 }
 
@@ -62,7 +60,9 @@ impl<S: Slave, L: StaticLoads> Slave for PlusStatic<S, L> {
     }
 
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
-        Some(self.inner.evaluate(vr, inputs)? + self.constant(vr))
+        // As `evaluate_into`: nothing added where no load is (a -0.0 stays -0.0).
+        let y = self.inner.evaluate(vr, inputs)?;
+        Some(self.constant(vr).map_or(y, |c| y + c))
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
