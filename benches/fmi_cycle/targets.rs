@@ -39,19 +39,23 @@ pub fn print(rows: &[Row], errors: Option<&StepErrors>) {
     println!("Heap: bytes in use after fmi2Instantiate + set-up + initialization + one fmi2DoStep");
     println!("of 100 instances, minus before, per instance (the allocation counter). Two threads:");
     println!("each steps an instance of its own through the full master cycle; speed-up = steps/s");
-    println!("on two threads over steps/s on one (wall time, mins of the same run).\n");
-    println!("| FMU | heap per instance (KiB) | instantiate + init (us, median) | 1 thread (ns/cycle) | 2 threads (ns/cycle, wall) | speed-up |");
-    println!("|---|---|---|---|---|---|");
+    println!("on two threads over steps/s on one (wall time, mins of the same run; each thread");
+    println!("pinned to a CPU of its own). Control: a plain arithmetic loop timed the same way in");
+    println!("the same repetitions, sharing nothing: what the machine gave two threads then (the");
+    println!("FMU's speed-up is conclusive only where the control's is >= 1.8).\n");
+    println!("| FMU | heap per instance (KiB) | instantiate + init (us, median) | 1 thread (ns/cycle) | 2 threads (ns/cycle, wall) | speed-up | control speed-up |");
+    println!("|---|---|---|---|---|---|---|");
     for r in rows {
         let s = &r.extra.scaling;
         println!(
-            "| {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} |",
+            "| {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} |",
             r.id,
             r.extra.heap_bytes / 1024.0,
             r.cycle.init_ns / 1e3,
             s.one.min(),
             s.two.min(),
-            s.speedup()
+            s.speedup(),
+            s.control_speedup()
         );
     }
     if let Some(e) = errors {
@@ -134,12 +138,35 @@ fn print_targets(rows: &[Row]) {
         "| instantiate + initialize <= 20 us | largest {init:.1} us | {} |",
         verdict(init <= 20.0)
     );
-    let speedup = rows
+    print_threads_target(rows);
+}
+
+/// The two-thread target over the FMUs whose run the machine could show it in (the control
+/// reached 1.8x); "not shown" when it could for none.
+fn print_threads_target(rows: &[Row]) {
+    let conclusive: Vec<&Scaling> = rows
         .iter()
-        .map(|r| r.extra.scaling.speedup())
+        .map(|r| &r.extra.scaling)
+        .filter(|s| s.control_speedup() >= 1.8)
+        .collect();
+    let speedup = conclusive
+        .iter()
+        .map(|s| s.speedup())
         .fold(f64::INFINITY, f64::min);
+    if conclusive.is_empty() {
+        let control = rows
+            .iter()
+            .map(|r| r.extra.scaling.control_speedup())
+            .fold(0.0, f64::max);
+        println!(
+            "| 2 threads >= 1.8x the steps/s of 1 thread | not shown: the control loop itself reached at most {control:.2}x | not measurable in this run |"
+        );
+        return;
+    }
     println!(
-        "| 2 threads >= 1.8x the steps/s of 1 thread | smallest {speedup:.2}x | {} |",
+        "| 2 threads >= 1.8x the steps/s of 1 thread | smallest {speedup:.2}x ({} of {} FMUs measured with the control >= 1.8x) | {} |",
+        conclusive.len(),
+        rows.len(),
         verdict(speedup >= 1.8)
     );
 }

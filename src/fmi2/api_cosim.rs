@@ -4,7 +4,7 @@ use libc::c_int;
 
 use super::api_values::HUGE_INPUT;
 use super::description::{Causality, Kind};
-use super::guard::{call, non_null, slice, slice_mut};
+use super::guard::{self, call, non_null, slice, slice_mut};
 use super::instance::{error, failure, Failure, Instance, Outcome};
 use super::phase::{self, Phase};
 use super::slave::Slave;
@@ -23,6 +23,61 @@ fn time_tolerance(time: f64, step: f64) -> f64 {
 /// # Safety
 /// `c` as for every FMI function.
 pub unsafe fn do_step<S: Slave>(
+    c: fmi2Component,
+    current_communication_point: f64,
+    step_size: f64,
+    no_set_fmu_state_prior: fmi2Boolean,
+) -> Status {
+    let (t, h) = (current_communication_point, step_size);
+    // SAFETY: `c` is looked up in the registry by `fast` and `call` (this function's contract).
+    unsafe {
+        if let Some(status) = guard::fast::<S, _>(c, |inst| step_lane(inst, t, h)) {
+            return status;
+        }
+        do_step_full::<S>(c, t, h, no_set_fmu_state_prior)
+    }
+}
+
+/// fmi2DoStep's fast lane (`guard::fast`): a configured slave in StepComplete and a step the
+/// checks of [`check_step`] accept; anything else declines before changing anything. Once the
+/// step runs the lane reports its outcome itself, as the full path does: a discarded step
+/// (the transaction put everything back) and a panic (the instance goes to Error).
+#[inline(always)]
+fn step_lane<S: Slave>(inst: &mut Instance<S>, t: f64, h: f64) -> Option<Status> {
+    if !(inst.phase.is_in(phase::STEP_COMPLETE) && inst.slave.is_some() && step_fits(inst, t, h)) {
+        return None;
+    }
+    Some(match guard::attempt(|| inst.transaction(h)) {
+        Ok(outcome) => step_outcome(inst, t, h, outcome),
+        Err(panic) => guard::panicked(inst, "fmi2DoStep", &panic),
+    })
+}
+
+/// The status of a step of `h` from `t` whose transaction ended with `outcome`: the FMU's
+/// time moves on, or the step is discarded.
+#[inline(always)]
+fn step_outcome<S: Slave>(
+    inst: &mut Instance<S>,
+    t: f64,
+    h: f64,
+    outcome: Result<(), String>,
+) -> Status {
+    match outcome {
+        Ok(()) => {
+            inst.time = t + h;
+            inst.last_step_status = Status::Ok;
+            Status::Ok
+        }
+        Err(reason) => discarded(inst, t, h, &reason),
+    }
+}
+
+/// fmi2DoStep with every check and message (out of line).
+///
+/// # Safety
+/// As for fmi2DoStep.
+#[inline(never)]
+unsafe fn do_step_full<S: Slave>(
     c: fmi2Component,
     current_communication_point: f64,
     step_size: f64,
@@ -48,19 +103,13 @@ pub unsafe fn do_step<S: Slave>(
                     ));
                 }
                 inst.ensure_configured()?;
-                match inst.transaction(step_size) {
-                    Ok(()) => {
-                        inst.time = current_communication_point + step_size;
-                        inst.last_step_status = Status::Ok;
-                        Ok(Status::Ok)
-                    }
-                    Err(reason) => Ok(discarded(
-                        inst,
-                        current_communication_point,
-                        step_size,
-                        &reason,
-                    )),
-                }
+                let outcome = inst.transaction(step_size);
+                Ok(step_outcome(
+                    inst,
+                    current_communication_point,
+                    step_size,
+                    outcome,
+                ))
             },
         )
     }
@@ -82,15 +131,22 @@ fn discarded<S: Slave>(inst: &mut Instance<S>, t: f64, h: f64, reason: &str) -> 
     Status::Discard
 }
 
-#[inline]
-fn check_step<S: Slave>(inst: &Instance<S>, t: f64, h: f64) -> Outcome<()> {
+/// A step of `h` from `t` is positive and finite, starts at the FMU's time and ends before
+/// stopTime (each within [`time_tolerance`]).
+#[inline(always)]
+fn step_fits<S: Slave>(inst: &Instance<S>, t: f64, h: f64) -> bool {
     let step_ok = h.is_finite() && h > 0.0;
     let time_ok = t.is_finite() && (t - inst.time).abs() <= time_tolerance(inst.time, h);
     let stop_ok = inst
         .experiment
         .stop_time
         .is_none_or(|stop| t + h <= stop + time_tolerance(stop, h));
-    if step_ok && time_ok && stop_ok {
+    step_ok && time_ok && stop_ok
+}
+
+#[inline]
+fn check_step<S: Slave>(inst: &Instance<S>, t: f64, h: f64) -> Outcome<()> {
+    if step_fits(inst, t, h) {
         Ok(())
     } else {
         Err(step_refusal(inst.time, inst.experiment.stop_time, t, h))

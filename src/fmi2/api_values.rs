@@ -264,6 +264,18 @@ pub unsafe fn get_real<S: Slave>(
 #[inline(always)]
 fn get_real_lane<S: Slave>(inst: &Instance<S>, vrs: &[u32], out: &mut [f64]) -> Option<Status> {
     let description = S::description();
+    if let ([vr], [y]) = (vrs, &mut *out) {
+        // One variable, the commonest call: one table load for the checks.
+        let access = description.access(*vr)?;
+        let readable = access.computed && access.kind == Some(Kind::Real);
+        if !(readable && inst.phase.is_in(phase::READABLE)) {
+            return None;
+        }
+        let slave = inst.slave.as_ref()?;
+        let value = guard::contained(|| slave.evaluate(*vr, &inst.inputs()))??;
+        *y = value;
+        return value.is_finite().then_some(Status::Ok);
+    }
     let computed = |vr: &u32| {
         description
             .access(*vr)
@@ -274,10 +286,7 @@ fn get_real_lane<S: Slave>(inst: &Instance<S>, vrs: &[u32], out: &mut [f64]) -> 
     }
     let slave = inst.slave.as_ref()?;
     let inputs = inst.inputs();
-    let evaluated = guard::contained(|| match (vrs, &mut *out) {
-        ([vr], [y]) => slave.evaluate(*vr, &inputs).map(|v| *y = v).is_some(),
-        _ => slave.evaluate_into(vrs, &inputs, out),
-    })?;
+    let evaluated = guard::contained(|| slave.evaluate_into(vrs, &inputs, out))?;
     (evaluated && out.iter().all(|y| y.is_finite())).then_some(Status::Ok)
 }
 
@@ -390,18 +399,23 @@ unsafe fn raw_slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
 #[inline(always)]
 fn set_real_lane<S: Slave>(inst: &mut Instance<S>, vrs: &[u32], values: &[f64]) -> Option<Status> {
     if let ([vr], [value]) = (vrs, values) {
-        // One variable, the commonest call: one table load for the checks and the slot.
-        let access = S::description().access(*vr)?;
-        let plain = access.plain_input_write(Kind::Real, *value, HUGE_INPUT);
-        if !(plain && inst.phase.is_in(phase::SETTABLE)) {
-            return None;
-        }
-        inst.write_input(access.slot as usize, *value);
-        return Some(Status::Ok);
+        return set_one_real(inst, *vr, *value);
     }
     let written = inst.phase.is_in(phase::SETTABLE)
         && write_plain_inputs(inst, Kind::Real, vrs, values, |v| v);
     written.then_some(Status::Ok)
+}
+
+/// The fast lane of one variable: one table load for the checks and the slot.
+#[inline(always)]
+fn set_one_real<S: Slave>(inst: &mut Instance<S>, vr: u32, value: f64) -> Option<Status> {
+    let access = S::description().access(vr)?;
+    let plain = access.plain_input_write(Kind::Real, value, HUGE_INPUT);
+    if !(plain && inst.phase.is_in(phase::SETTABLE)) {
+        return None;
+    }
+    inst.write_input(access.slot as usize, value);
+    Some(Status::Ok)
 }
 
 /// # Safety

@@ -85,6 +85,23 @@ pub fn contained<T>(body: impl FnOnce() -> T) -> Option<T> {
     catch_unwind(AssertUnwindSafe(body)).ok()
 }
 
+/// `body` with a panic contained, for a fast lane that has changed state before model code
+/// ran and so cannot decline any more: the panic's message on a panic (report it with
+/// [`panicked`]).
+#[inline(always)]
+pub fn attempt<T>(body: impl FnOnce() -> T) -> Result<T, String> {
+    catch_unwind(AssertUnwindSafe(body)).map_err(|panic| panic_text(panic.as_ref()))
+}
+
+/// Reports a panic a fast lane caught ([`attempt`]) as the full path does: logged, and the
+/// instance goes to the Error state.
+#[cold]
+#[inline(never)]
+pub fn panicked<S: Slave>(instance: &mut Instance<S>, function: &str, text: &str) -> Status {
+    let failure = error(format!("internal error (please report): {text}"));
+    refused(instance, function, &failure)
+}
+
 /// Runs `body`, containing panics and reporting refusals (inlined into each FMI function:
 /// its closures then live in registers, not in a frame built for the traced path).
 #[inline(always)]
@@ -96,11 +113,7 @@ fn run<S: Slave>(
     match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
         Ok(Ok(status)) => status,
         Ok(Err(failure)) => refused(instance, function, &failure),
-        Err(panic) => {
-            let text = panic_text(panic.as_ref());
-            let failure = error(format!("internal error (please report): {text}"));
-            refused(instance, function, &failure)
-        }
+        Err(panic) => panicked(instance, function, &panic_text(panic.as_ref())),
     }
 }
 

@@ -490,27 +490,35 @@ impl<S: Slave> Instance<S> {
 
     /// The continuous inputs moved along their lines by `dt`, into `moved` (a held input, a
     /// rate input itself say, stays); `Err` names the first that would not be finite.
-    #[inline]
+    #[inline(always)]
     fn move_inputs(&mut self, dt: f64) -> Result<(), String> {
-        let (values, derivatives) = (&self.values, &self.derivatives);
+        let mut finite = true;
         for (moved, &(slot, rate)) in self.moved.iter_mut().zip(&self.lines) {
-            let slope = match (derivatives.get(slot).copied().flatten(), rate) {
-                (Some(derivative), _) => derivative,
-                (None, Some(rate)) => values[rate],
-                (None, None) => {
-                    *moved = values[slot];
-                    continue;
-                }
+            *moved = match line_slope(&self.values, &self.derivatives, slot, rate) {
+                Some(slope) => self.values[slot] + slope * dt,
+                None => self.values[slot],
             };
-            *moved = values[slot] + slope * dt;
-            if !moved.is_finite() {
-                let name = S::description().variables[slot].name;
-                return Err(format!(
-                    "input {name} moved along its slope {slope} would be {moved}"
-                ));
-            }
+            finite &= moved.is_finite();
         }
-        Ok(())
+        if finite {
+            Ok(())
+        } else {
+            Err(self.unmovable_input(dt))
+        }
+    }
+
+    /// Why an input cannot move along its line by `dt` (the first that would not be finite).
+    #[cold]
+    #[inline(never)]
+    fn unmovable_input(&self, dt: f64) -> String {
+        let position = self.moved.iter().position(|m| !m.is_finite());
+        let Some((k, &(slot, rate))) = position.and_then(|k| Some((k, self.lines.get(k)?))) else {
+            return "an input moved along its line would not be finite".into();
+        };
+        let name = S::description().variables[slot].name;
+        let slope = line_slope(&self.values, &self.derivatives, slot, rate).unwrap_or(0.0);
+        let moved = self.moved[k];
+        format!("input {name} moved along its slope {slope} would be {moved} after {dt} s")
     }
 
     /// Exchanges the inputs in `values` with `moved` (forth after a step, back to roll it back).
@@ -524,7 +532,7 @@ impl<S: Slave> Instance<S> {
     /// One communication step as a transaction: the slave steps and the inputs move along their
     /// lines; unless the new state, the moved inputs and every output are finite, the slave's
     /// state and the inputs are put back and the reason is returned.
-    #[inline]
+    #[inline(always)]
     pub fn transaction(&mut self, dt: f64) -> Result<(), String> {
         self.move_inputs(dt)?;
         let slave = self.slave.as_mut().expect("configured before the step");
@@ -618,5 +626,21 @@ impl<S: Slave> Instance<S> {
         self.derivatives = vec![None; description.input_slots()];
         self.slave = None;
         self.strings = super::strings::Strings::new(description);
+    }
+}
+
+/// The slope of the continuous input in `slot` over a step: its derivative if the master set
+/// one, else the value of its rate input (`rate`), else none (the input is held).
+#[inline(always)]
+fn line_slope(
+    values: &[f64],
+    derivatives: &[Option<f64>],
+    slot: usize,
+    rate: Option<usize>,
+) -> Option<f64> {
+    match (derivatives.get(slot).copied().flatten(), rate) {
+        (Some(derivative), _) => Some(derivative),
+        (None, Some(rate)) => Some(values[rate]),
+        (None, None) => None,
     }
 }

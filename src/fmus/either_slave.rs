@@ -57,6 +57,7 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
         both!(self, s => s.take_calculated_parameters())
     }
 
+    #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         both!(self, s => s.evaluate(vr, inputs))
     }
@@ -69,6 +70,7 @@ impl<A: Slave, B: Slave, C: Choice> Slave for EitherSlave<A, B, C> {
         both!(self, s => s.outputs_surely_finite(inputs))
     }
 
+    #[inline(always)]
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         both!(self, s => s.step(dt, inputs))
     }

@@ -186,6 +186,33 @@ impl<B: LinearBinding> Kernel for Evaluate<'_, B> {
     }
 }
 
+/// One output's row . z (the commonest read: one output), the sizes constant in the kernel.
+struct OneRow<'a, B: LinearBinding> {
+    slave: &'a LinearSlave<B>,
+    inputs: &'a Inputs<'a>,
+    row: &'a [f64],
+}
+
+impl<B: LinearBinding> Kernel for OneRow<'_, B> {
+    type Output = f64;
+    #[inline(always)]
+    fn state(&self) -> &[f64] {
+        self.slave.x.as_slice()
+    }
+    #[inline(always)]
+    fn inputs(&self) -> usize {
+        self.slave.road.len()
+    }
+    #[inline(always)]
+    fn road(&self, j: usize) -> (f64, f64) {
+        self.inputs.line_at(self.slave.road[j])
+    }
+    #[inline(always)]
+    fn body(self, z: &[f64], _states: usize, width: usize) -> f64 {
+        dot(self.row, z, width)
+    }
+}
+
 /// Outputs whose bound `output_bound * sum |z_i|` stays below this are finite: the dot
 /// products' round-off (a factor 1 + width * 2^-53) cannot carry them to f64::MAX.
 const FINITE_BOUND: f64 = 1e300;
@@ -253,7 +280,13 @@ impl<B: LinearBinding> LinearSlave<B> {
     #[inline]
     fn bounded_with(&self, lines: impl Iterator<Item = (f64, f64)>) -> bool {
         let x: f64 = self.x.as_slice().iter().map(|v| v.abs()).sum();
-        let z = lines.fold(x, |s, (h, r)| s + h.abs() + r.abs());
+        self.bounded_by(x, lines)
+    }
+
+    /// [`Self::bounded_with`] with sum |x_i| given (`state_sum`, formed by the step).
+    #[inline(always)]
+    fn bounded_by(&self, state_sum: f64, lines: impl Iterator<Item = (f64, f64)>) -> bool {
+        let z = lines.fold(state_sum, |s, (h, r)| s + h.abs() + r.abs());
         z.is_finite() && z * self.output_bound <= FINITE_BOUND
     }
 
@@ -509,7 +542,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
 
     /// One output: its row against x and the road lines directly (no z gathered), summed in
     /// the order of z = [x; h; r] like `dot`, so the same bits as `evaluate_into`.
-    #[inline]
+    #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         let Some(row) = self.row(vr, 0) else {
             let mut out = [0.0];
@@ -517,16 +550,12 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 .evaluate_order(0, &[vr], inputs, &mut out)
                 .then_some(out[0]);
         };
-        let (x, m) = (self.x.as_slice(), self.road.len());
-        let (row_x, row_road) = row.split_at(x.len());
-        let mut y = row_x.iter().zip(x).fold(0.0, |s, (a, b)| s + a * b);
-        for (j, slots) in self.road.iter().enumerate() {
-            y += row_road[j] * inputs.line_at(*slots).0;
-        }
-        for (j, slots) in self.road.iter().enumerate() {
-            y += row_road[m + j] * inputs.line_at(*slots).1;
-        }
-        Some(y)
+        // The same sum as `evaluate_order`'s, in the order of z = [x; h; r].
+        Some(dispatch(OneRow {
+            slave: self,
+            inputs,
+            row,
+        }))
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
@@ -554,15 +583,15 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         let (h, r) = (&h[..m], &r[..m]);
         // A transaction: the state changes only when the step succeeds.
         self.stepped_finite = false;
-        match &mut self.comfort {
-            None => self.stepper.advance(&mut self.x, h, r, dt)?,
+        let state_sum = match &mut self.comfort {
+            None => self.stepper.advance_summed(&mut self.x, h, r, dt)?,
             Some(run) => return run.advance(&mut self.x, h, r, dt),
-        }
+        };
         // The outputs' bound at the step's end, with the inputs where the layer moves them.
         let ends = self.road[..m]
             .iter()
             .map(|slots| inputs.line_at_end(*slots, dt));
-        self.stepped_finite = self.bounded_with(ends);
+        self.stepped_finite = self.bounded_by(state_sum, ends);
         Ok(())
     }
 
@@ -710,6 +739,58 @@ mod tests {
                 assert_eq!(partial, Some(row.h[0]));
             }
         }
+    }
+
+    /// One output read alone gives the same bits as the same output read with all the others
+    /// (the single-row kernel and `evaluate_order` sum in the same order), for a state away
+    /// from rest and road lines from the rate inputs, then from an input derivative, with one
+    /// road input (QuarterCar2DOF) and two (HalfCarPitch2DOF).
+    #[test]
+    fn one_output_alone_reads_the_same_bits_as_all_at_once() {
+        fn check<B: LinearBinding>() {
+            let description = B::description();
+            let slot = |vr: u32| description.slot(vr).unwrap();
+            let mut current = description.start_values();
+            let values = Values {
+                description,
+                values: &current,
+                strings: &[],
+                resources: None,
+            };
+            let mut slave = LinearSlave::<B>::configure(&values, None).unwrap();
+            for (i, x) in slave.x.iter_mut().enumerate() {
+                *x = 0.013 * (i as f64 + 1.0) * if i % 2 == 0 { 1.0 } else { -1.0 };
+            }
+            for (k, &(h, rate)) in B::road().iter().enumerate() {
+                current[slot(h)] = 0.021 + 0.01 * k as f64;
+                current[slot(rate)] = -0.37 + 0.2 * k as f64;
+            }
+            let mut derivatives = vec![None; description.input_slots()];
+            for derivative in [None, Some(1.25)] {
+                derivatives[slot(B::road()[0].0)] = derivative;
+                let inputs = Inputs {
+                    description,
+                    values: &current,
+                    derivatives: &derivatives,
+                    rate_of: B::road(),
+                };
+                let vrs: Vec<u32> = description
+                    .variables
+                    .iter()
+                    .map(|v| v.value_reference)
+                    .filter(|vr| slave.evaluate(*vr, &inputs).is_some())
+                    .collect();
+                assert!(vrs.len() > 10, "{} outputs", vrs.len());
+                let mut all = vec![0.0; vrs.len()];
+                assert!(slave.evaluate_into(&vrs, &inputs, &mut all));
+                for (vr, y) in vrs.iter().zip(&all) {
+                    let alone = slave.evaluate(*vr, &inputs).map(f64::to_bits);
+                    assert_eq!(alone, Some(y.to_bits()), "value reference {vr}");
+                }
+            }
+        }
+        check::<QuarterCar2DofFmu>();
+        check::<crate::fmus::half_car_pitch_2dof::HalfCarPitch2DofFmu>();
     }
 
     /// A step reports the outputs' bound at its end and can be undone: back to the state before

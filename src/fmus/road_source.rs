@@ -214,7 +214,9 @@ impl BuiltIn {
 }
 
 impl<S: Slave, G: RoadGeometry> RoadSourced<S, G> {
-    /// Runs `f` on the wrapped slave with the road inputs at the current distance.
+    /// Runs `f` on the wrapped slave with the road inputs at the current distance (inlined:
+    /// without the road, the common case, `f` is a direct call of the wrapped slave).
+    #[inline(always)]
     fn with_road<T>(&self, inputs: &Inputs, f: impl FnOnce(&S, &Inputs) -> T) -> T {
         let Some(road) = &self.road else {
             return f(&self.inner, inputs);
@@ -295,8 +297,13 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
         self.inner.take_calculated_parameters()
     }
 
+    #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
-        self.with_road(inputs, |s, i| s.evaluate(vr, i))
+        // (not through `with_road`: its closure, called in two places, is not inlined)
+        match &self.road {
+            None => self.inner.evaluate(vr, inputs),
+            Some(road) => road.patched(inputs, &road.current, |p| self.inner.evaluate(vr, p)),
+        }
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
@@ -307,6 +314,7 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
         self.with_road(inputs, |s, i| s.outputs_surely_finite(i))
     }
 
+    #[inline(always)]
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         match self.road {
             None => self.inner.step(dt, inputs),

@@ -59,6 +59,7 @@ impl<S: Slave, L: StaticLoads> Slave for PlusStatic<S, L> {
         self.inner.take_calculated_parameters()
     }
 
+    #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         // As `evaluate_into`: nothing added where no load is (a -0.0 stays -0.0).
         let y = self.inner.evaluate(vr, inputs)?;
@@ -83,6 +84,7 @@ impl<S: Slave, L: StaticLoads> Slave for PlusStatic<S, L> {
             && self.inner.outputs_surely_finite(inputs)
     }
 
+    #[inline(always)]
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         self.inner.step(dt, inputs)
     }

@@ -115,7 +115,8 @@ fn one_norm(a: &DMatrix<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// next = T z for the row-major `matrix` T (rows over z = [x; h; r]).
+/// next = T z for the row-major `matrix` T (rows over z = [x; h; r]); the body returns
+/// sum |next_i| (not finite if an entry is not, or if the sum overflows).
 struct Advance<'a> {
     matrix: &'a [f64],
     x: &'a [f64],
@@ -125,7 +126,7 @@ struct Advance<'a> {
 }
 
 impl Kernel for Advance<'_> {
-    type Output = ();
+    type Output = f64;
     #[inline(always)]
     fn state(&self) -> &[f64] {
         self.x
@@ -139,11 +140,14 @@ impl Kernel for Advance<'_> {
         (self.h[j], self.r[j])
     }
     #[inline(always)]
-    fn body(self, z: &[f64], states: usize, width: usize) {
+    fn body(self, z: &[f64], states: usize, width: usize) -> f64 {
         let (matrix, next) = (&self.matrix[..states * width], &mut self.next[..states]);
+        let mut sum = 0.0;
         for i in 0..states {
             next[i] = dot(&matrix[i * width..(i + 1) * width], z, width);
+            sum += next[i].abs();
         }
+        sum
     }
 }
 
@@ -286,6 +290,19 @@ impl ExactStepper {
         r: &[f64],
         dt: f64,
     ) -> Result<(), String> {
+        self.advance_summed(x, h, r, dt).map(|_| ())
+    }
+
+    /// [`Self::advance`], returning sum |x_i| of the next state (for a bound of the outputs;
+    /// infinite when the sum of finite entries overflows).
+    #[inline]
+    pub fn advance_summed(
+        &mut self,
+        x: &mut DVector<f64>,
+        h: &[f64],
+        r: &[f64],
+        dt: f64,
+    ) -> Result<f64, String> {
         let (nx, m) = (self.states, h.len());
         if x.len() != nx || r.len() != m || nx + 2 * m != self.width {
             return Err("state or road dimension does not match the model".into());
@@ -300,8 +317,9 @@ impl ExactStepper {
             r,
             next,
         };
-        dispatch(advance);
-        if !self.scratch.as_slice().iter().all(|v| v.is_finite()) {
+        let sum = dispatch(advance);
+        // (a finite sum shows every entry finite; else look at each)
+        if !sum.is_finite() && !self.scratch.as_slice().iter().all(|v| v.is_finite()) {
             return Err(format!(
                 "the state after a step of {dt:e} s would not be finite (road inputs of \
                  magnitude {:e}); the state is left at the step's start",
@@ -309,7 +327,7 @@ impl ExactStepper {
             ));
         }
         std::mem::swap(x, &mut self.scratch);
-        Ok(())
+        Ok(sum)
     }
 
     /// Puts back into `x` the state from before the last successful [`Self::advance`] of `x`
