@@ -196,7 +196,19 @@ impl IriMeter {
 
     /// The whole state as numbers (FMU state): counters, the car, the sums, the samples kept.
     pub fn to_vec(&self) -> Vec<f64> {
-        let mut v = vec![
+        let mut v = Vec::with_capacity(self.state_len());
+        self.save_into(&mut v);
+        v
+    }
+
+    /// How many numbers [`IriMeter::to_vec`] gives.
+    pub fn state_len(&self) -> usize {
+        11 + self.samples.len()
+    }
+
+    /// [`IriMeter::to_vec`] appended to `out` (no allocation once `out` has room).
+    pub fn save_into(&self, out: &mut Vec<f64>) {
+        out.extend([
             self.spacing,
             self.first as f64,
             self.received as f64,
@@ -204,10 +216,9 @@ impl IriMeter {
             f64::from(u8::from(self.initialised)),
             self.sum,
             self.steps as f64,
-        ];
-        v.extend(self.state);
-        v.extend(self.samples.iter());
-        v
+        ]);
+        out.extend(self.state);
+        out.extend(self.samples.iter());
     }
 
     /// The inverse of [`IriMeter::to_vec`].

@@ -62,11 +62,10 @@ impl RoadIri {
 
     /// The state as numbers: the next index, the length of the left meter's state, then both.
     pub fn save_into(&self, out: &mut Vec<f64>) {
-        let (left, right) = (self.meters[0].to_vec(), self.meters[1].to_vec());
         out.push(self.next as f64);
-        out.push(left.len() as f64);
-        out.extend_from_slice(&left);
-        out.extend_from_slice(&right);
+        out.push(self.meters[0].state_len() as f64);
+        self.meters[0].save_into(out);
+        self.meters[1].save_into(out);
     }
 
     /// The inverse of [`RoadIri::save_into`].

@@ -82,7 +82,12 @@ pub struct RoadProfileFmu {
     jets: [[Jet; 4]; MAX_AXLES],
     /// The IRI of the first axle's tracks so far.
     iri: RoadIri,
+    /// Every output shown finite at the end of the step just taken ([`Self::outputs_bounded`]).
+    stepped_finite: bool,
 }
+
+/// Outputs whose magnitudes sum to at most this are each finite.
+const FINITE_SUM: f64 = 1e300;
 
 impl RoadProfileFmu {
     fn refresh(&mut self) {
@@ -95,6 +100,18 @@ impl RoadProfileFmu {
                 [Jet::ZERO; 4]
             };
         }
+    }
+
+    /// Whether every output is finite at the speed `speed`: the travelled distance, the IRIs,
+    /// and each jet's height and rate V h' (a slope alpha is a jet too) sum in magnitude to at
+    /// most [`FINITE_SUM`] (a sum that is NaN or infinite if one of them is, or overflows).
+    fn outputs_bounded(&self, speed: f64) -> bool {
+        let jets = self.jets.iter().flatten().fold(0.0, |sum, jet| {
+            let [h, slope, ..] = jet.0;
+            sum + h.abs() + (speed * slope).abs()
+        });
+        let rest = self.drive.distance.abs() + self.iri.iri(0).abs() + self.iri.iri(1).abs();
+        jets + rest <= FINITE_SUM
     }
 
     fn jet(&self, source: Source) -> Jet {
@@ -332,6 +349,7 @@ impl Slave for RoadProfileFmu {
             axle_count: v.get(vr::AXLE_COUNT) as usize,
             jets: [[Jet::ZERO; 4]; MAX_AXLES],
             iri,
+            stepped_finite: false,
         };
         slave.refresh();
         Ok(slave)
@@ -345,13 +363,24 @@ impl Slave for RoadProfileFmu {
         self.motion(vr, 0, inputs)
     }
 
+    fn outputs_surely_finite(&self, inputs: &Inputs) -> bool {
+        self.outputs_bounded(Self::speed(inputs).0)
+    }
+
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        self.stepped_finite = false;
         let (speed, acceleration) = Self::speed(inputs);
         self.drive.advance(speed, acceleration, dt)?;
         self.iri
             .advance(&mut self.drive.profile, self.drive.distance)?;
         self.refresh();
+        // The outputs at the step's end, with the speed where the layer moves it.
+        self.stepped_finite = self.outputs_bounded(speed + acceleration * dt);
         Ok(())
+    }
+
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.stepped_finite
     }
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
@@ -379,9 +408,16 @@ impl Slave for RoadProfileFmu {
 
     /// The distance, then the IRI meters.
     fn save_state(&self) -> Vec<f64> {
-        let mut out = vec![self.drive.distance];
-        self.iri.save_into(&mut out);
+        let mut out = Vec::new();
+        self.save_state_into(&mut out);
         out
+    }
+
+    /// As `save_state`, into the layer's buffer (no allocation once it has room).
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(self.drive.distance);
+        self.iri.save_into(out);
     }
 
     fn restore_state(&mut self, state: &[f64]) -> Result<(), String> {
@@ -390,6 +426,7 @@ impl Slave for RoadProfileFmu {
                 self.iri.restore(iri)?;
                 self.drive.distance = *distance;
                 self.refresh();
+                self.stepped_finite = false;
                 Ok(())
             }
             _ => Err(format!(
@@ -397,5 +434,89 @@ impl Slave for RoadProfileFmu {
                 state.len()
             )),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// RoadProfile configured from its start values with profile kind `kind`.
+    fn configured(kind: f64) -> (Vec<f64>, RoadProfileFmu) {
+        let mut current = DESCRIPTION.start_values();
+        current[DESCRIPTION.slot(vr::PROFILE_KIND).unwrap()] = kind;
+        let strings: Vec<(u32, String)> = DESCRIPTION
+            .string_starts
+            .iter()
+            .map(|(vr, text)| (*vr, text.to_string()))
+            .collect();
+        let values = Values {
+            description: &DESCRIPTION,
+            values: &current,
+            strings: &strings,
+            resources: None,
+        };
+        let slave = RoadProfileFmu::configure(&values, None).unwrap();
+        (current, slave)
+    }
+
+    fn inputs<'a>(values: &'a [f64], derivatives: &'a [Option<f64>]) -> Inputs<'a> {
+        Inputs {
+            description: &DESCRIPTION,
+            values,
+            derivatives,
+            rate_of: &[],
+        }
+    }
+
+    /// The outputs' bound at a step's end (the layer then skips evaluating every output): on
+    /// the random road (kind 1) and a harmonic one (kind 4), at a speed that ramps, every
+    /// output read after each step is finite and the bound shows it; a height of 2e300, a
+    /// slope of 1e300 (the rate 3e301 at 30 m/s), a NaN height and a speed of f64::MAX (its
+    /// rates V h' near overflow) are not shown finite.
+    #[test]
+    fn the_step_bound_shows_finite_outputs_and_not_the_others() {
+        for kind in [1.0, 4.0] {
+            let (mut current, mut slave) = configured(kind);
+            let speed = DESCRIPTION.slot(vr::VEHICLE_SPEED).unwrap();
+            let mut derivatives = vec![None; DESCRIPTION.input_slots()];
+            derivatives[speed] = Some(3.0);
+            for _ in 0..200 {
+                slave.step(0.01, &inputs(&current, &derivatives)).unwrap();
+                current[speed] += 3.0 * 0.01;
+                let moved = inputs(&current, &derivatives);
+                assert!(slave.stepped_outputs_surely_finite(), "kind {kind}");
+                assert!(slave.outputs_surely_finite(&moved));
+                for vr in DESCRIPTION.computed_reals {
+                    let y = slave.evaluate(*vr, &moved).unwrap();
+                    assert!(y.is_finite(), "kind {kind}, output {vr}: {y}");
+                }
+            }
+            assert!(slave.outputs_bounded(current[speed]));
+            assert!(!slave.outputs_bounded(f64::MAX));
+            for (k, bad) in [(0, 2e300), (1, 1e300), (0, f64::NAN)] {
+                let kept = slave.jets[0][0];
+                slave.jets[0][0].0[k] = bad;
+                assert!(!slave.outputs_bounded(30.0), "entry {k} = {bad}");
+                slave.jets[0][0] = kept;
+            }
+        }
+    }
+
+    /// The state the layer saves before each step, into its kept buffer, is the FMU state.
+    #[test]
+    fn save_state_into_a_used_buffer_is_the_state() {
+        let (current, mut slave) = configured(1.0);
+        let derivatives = vec![None; DESCRIPTION.input_slots()];
+        let inputs = inputs(&current, &derivatives);
+        let mut buffer = vec![f64::NAN; 3];
+        for _ in 0..50 {
+            slave.step(0.05, &inputs).unwrap();
+            slave.save_state_into(&mut buffer);
+            assert_eq!(buffer, slave.save_state());
+        }
+        let mut copy = configured(1.0).1;
+        copy.restore_state(&buffer).unwrap();
+        assert_eq!(copy.save_state(), buffer);
     }
 }
