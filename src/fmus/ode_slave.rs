@@ -38,7 +38,9 @@ use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
-use crate::integrate::{integrate_hybrid, Dopri5, ExponentialStepper, SemiLinear, Tolerances};
+use crate::integrate::{
+    integrate_hybrid, Dopri5, ExponentialError, ExponentialStepper, SemiLinear, Tolerances,
+};
 pub use crate::integrate::{OdeModel, Road};
 
 /// Relative tolerance when the master sets none.
@@ -83,6 +85,21 @@ pub trait OdeBinding: 'static {
     /// configuration (then stepped exponentially); None: Dormand-Prince.
     fn semilinear(_model: &Self::Model) -> Option<&dyn SemiLinear> {
         None
+    }
+    /// One exponential step of the split `semilinear` gives (called only when it gives one);
+    /// a binding overrides it to step its concrete split with its dimensions as constants
+    /// ([`ExponentialStepper::step_fixed`]: the same bits, faster).
+    fn exponential_step(
+        model: &Self::Model,
+        stepper: &mut ExponentialStepper,
+        dt: f64,
+        x: &mut [f64],
+        lines: (&[f64], &[f64]),
+    ) -> Result<(), ExponentialError> {
+        match Self::semilinear(model) {
+            Some(split) => stepper.step(split, dt, x, lines.0, lines.1),
+            None => Err(ExponentialError::Transition("no semi-linear split".into())),
+        }
     }
     /// Whether every output is certainly finite in state `x` on `road`, by a bound cheaper
     /// than evaluating them all (the FMI layer's check after every step); false: not shown.
@@ -327,11 +344,9 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
         let lines = self.road(inputs);
         let (u0, r) = (lines.value(), lines.slope());
-        if let (Some(stepper), Some(split)) =
-            (self.exponential.as_mut(), B::semilinear(&self.model))
-        {
+        if let Some(stepper) = self.exponential.as_mut() {
             self.x_before.copy_from_slice(&self.x);
-            match stepper.step(split, dt, &mut self.x, u0, r) {
+            match B::exponential_step(&self.model, stepper, dt, &mut self.x, (u0, r)) {
                 Ok(()) => {
                     self.t += dt;
                     return Ok(());

@@ -11,7 +11,7 @@ use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll3DOF::{vr, Parameters, DESCRIPTION};
-use crate::integrate::{OdeModel, Road, SemiLinear};
+use crate::integrate::{ExponentialError, ExponentialStepper, OdeModel, Road, SemiLinear};
 use crate::models::roll::{Roll3Dof, Roll3DofOutput as O, TireRoll};
 
 /// Road inputs: (slope, slope rate) at the front and rear axle.
@@ -147,6 +147,17 @@ impl OdeBinding for Roll3DofReducedFmu {
     fn semilinear(model: &Self::Model) -> Option<&dyn SemiLinear> {
         let alone = model.dimension() == SemiLinear::dimension(&model.model);
         alone.then_some(&model.model as &dyn SemiLinear)
+    }
+
+    /// The model's own split, its dimensions as constants.
+    fn exponential_step(
+        model: &Self::Model,
+        stepper: &mut ExponentialStepper,
+        dt: f64,
+        x: &mut [f64],
+        (u0, r): (&[f64], &[f64]),
+    ) -> Result<(), ExponentialError> {
+        stepper.step_fixed::<Roll3Dof, 6, 2, 0>(&model.model, dt, x, u0, r)
     }
 
     /// Without comfort outputs: the model's bound (the comfort figures are then 0).

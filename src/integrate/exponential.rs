@@ -331,23 +331,68 @@ impl ExponentialStepper {
     }
 
     /// Advances `x` over `dt` for the road u0 + r s (module documentation).
-    pub fn step(
+    pub fn step<M: SemiLinear + ?Sized>(
         &mut self,
-        model: &dyn SemiLinear,
+        model: &M,
         dt: f64,
         x: &mut [f64],
         u0: &[f64],
         r: &[f64],
     ) -> Result<(), ExponentialError> {
+        let dims = Runtime {
+            n: self.n,
+            m: self.m,
+            q: self.q(),
+        };
+        self.step_in(dims, model, dt, x, u0, r)
+    }
+
+    /// [`Self::step`] with the dimensions as constants: N states, U inputs, Q remainder
+    /// components (the same arithmetic in the same order, so the same bits, with the loops
+    /// unrolled and no bounds checks). A model of other dimensions takes [`Self::step`].
+    #[inline]
+    pub fn step_fixed<M: SemiLinear + ?Sized, const N: usize, const U: usize, const Q: usize>(
+        &mut self,
+        model: &M,
+        dt: f64,
+        x: &mut [f64],
+        u0: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        if (self.n, self.m, self.q()) == (N, U, Q) && N <= MAX_STATES && U <= MAX_STATES {
+            self.step_in(Fixed::<N, U, Q>, model, dt, x, u0, r)
+        } else {
+            self.step(model, dt, x, u0, r)
+        }
+    }
+
+    #[inline(always)]
+    fn step_in<D: Dims, M: SemiLinear + ?Sized>(
+        &mut self,
+        dims: D,
+        model: &M,
+        dt: f64,
+        x: &mut [f64],
+        u0: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        let (n, m) = (dims.n(), dims.m());
+        if x.len() != n || u0.len() != m || r.len() != m {
+            return Err(ExponentialError::Transition(format!(
+                "{} states and {} road lines given, the model has {n} and {m}",
+                x.len(),
+                u0.len()
+            )));
+        }
         let i = self.slot(dt)?;
         let slot = &self.slots[i];
         let h = dt / slot.substeps as f64;
         let mut u = [0.0; MAX_STATES];
         for k in 0..slot.substeps {
-            for j in 0..self.m {
+            for j in 0..m {
                 u[j] = u0[j] + r[j] * (k as f64 * h);
             }
-            self.substep(model, &slot.data, x, &u[..self.m], r)?;
+            self.substep(dims, model, &slot.data, x, &u[..m], r)?;
         }
         if x.iter().all(|v| v.is_finite()) {
             Ok(())
@@ -357,16 +402,23 @@ impl ExponentialStepper {
     }
 
     /// One substep from x (u: the road at its start).
-    fn substep(
+    #[inline(always)]
+    fn substep<D: Dims, M: SemiLinear + ?Sized>(
         &self,
-        model: &dyn SemiLinear,
+        dims: D,
+        model: &M,
         data: &[f64],
         x: &mut [f64],
         u: &[f64],
         r: &[f64],
     ) -> Result<(), ExponentialError> {
-        let (n, m, s, q) = (self.n, self.m, self.nodes, self.q());
-        let (len, width, stages) = (self.point_len(), n + 2 * m, s * q);
+        let (n, m, q) = (dims.n(), dims.m(), dims.q());
+        let s = if q == 0 { 0 } else { NODES };
+        let (width, stages) = (n + 2 * m, s * q);
+        let len = n * width + s * n * q;
+        // One check of the length: the slices below are then within it.
+        let data = &data[..(s + 1) * len];
+        let (x, u, r) = (&mut x[..n], &u[..m], &r[..m]);
         let mut z = [0.0; 3 * MAX_STATES];
         z[..n].copy_from_slice(x);
         z[n..n + m].copy_from_slice(u);
@@ -376,7 +428,7 @@ impl ExponentialStepper {
         let mut xl = [[0.0; MAX_STATES]; NODES + 1];
         for (p, out) in xl.iter_mut().enumerate().take(s + 1) {
             let d = &data[p * len..p * len + n * width];
-            for (row, o) in d.chunks_exact(width).zip(out.iter_mut()) {
+            for (row, o) in d.chunks_exact(width).zip(out[..n].iter_mut()) {
                 *o = dot(row, z);
             }
         }
@@ -388,16 +440,18 @@ impl ExponentialStepper {
         let weights = |p: usize| &data[p * len + n * width..(p + 1) * len];
         let mut stage = xl;
         let mut values = [0.0; NODES * MAX_REMAINDER];
+        let values = &mut values[..stages];
+        let atol = &self.atol[..n];
         let mut converged = false;
         for _ in 0..MAX_ITERATIONS {
-            for (j, chunk) in values[..stages].chunks_exact_mut(q).enumerate() {
+            for (j, chunk) in values.chunks_exact_mut(q).enumerate() {
                 model.remainder(&stage[j][..n], chunk);
             }
             let mut moved = false;
             for i in 0..s {
                 for (row, w) in weights(i).chunks_exact(stages).enumerate() {
-                    let v = xl[i][row] + dot(w, &values[..stages]);
-                    let scale = self.atol[row] + self.rtol * v.abs();
+                    let v = xl[i][row] + dot(w, values);
+                    let scale = atol[row] + self.rtol * v.abs();
                     // A NaN update counts as moved: it never converges.
                     let d = (v - stage[i][row]).abs();
                     moved |= d > PICARD_TOLERANCE * scale || d.is_nan();
@@ -417,9 +471,57 @@ impl ExponentialStepper {
             .zip(weights(s).chunks_exact(stages))
             .zip(&xl[s])
         {
-            *o = l + dot(w, &values[..stages]);
+            *o = l + dot(w, values);
         }
         Ok(())
+    }
+}
+
+/// The dimensions of a model: at run time ([`Runtime`]) or as constants ([`Fixed`], for
+/// [`ExponentialStepper::step_fixed`]).
+trait Dims: Copy {
+    /// States.
+    fn n(self) -> usize;
+    /// Road inputs.
+    fn m(self) -> usize;
+    /// Remainder components.
+    fn q(self) -> usize;
+}
+
+#[derive(Clone, Copy)]
+struct Runtime {
+    n: usize,
+    m: usize,
+    q: usize,
+}
+
+impl Dims for Runtime {
+    fn n(self) -> usize {
+        self.n
+    }
+    fn m(self) -> usize {
+        self.m
+    }
+    fn q(self) -> usize {
+        self.q
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Fixed<const N: usize, const U: usize, const Q: usize>;
+
+impl<const N: usize, const U: usize, const Q: usize> Dims for Fixed<N, U, Q> {
+    #[inline(always)]
+    fn n(self) -> usize {
+        N
+    }
+    #[inline(always)]
+    fn m(self) -> usize {
+        U
+    }
+    #[inline(always)]
+    fn q(self) -> usize {
+        Q
     }
 }
 
