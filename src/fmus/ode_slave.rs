@@ -102,7 +102,9 @@ pub trait OdeBinding: 'static {
         }
     }
     /// Whether every output is certainly finite in state `x` on `road`, by a bound cheaper
-    /// than evaluating them all (the FMI layer's check after every step); false: not shown.
+    /// than evaluating them all (the slave's check at the end of every step, and the FMI
+    /// layer's before one); false: not shown. It may take `output_parameters_bounded` and
+    /// `model_parameters_bounded` as given (the slave checks them once).
     fn outputs_bounded(_model: &Self::Model, _x: &[f64], _road: &Road) -> bool {
         false
     }
@@ -110,6 +112,12 @@ pub trait OdeBinding: 'static {
     /// within what `outputs_bounded` assumes of them; checked once, at configuration (false:
     /// the layer evaluates the outputs after every step).
     fn output_parameters_bounded(_outputs: &[(u32, OutputOf<Self::Model>)]) -> bool {
+        true
+    }
+    /// Whether the model's own parameters are within what `outputs_bounded` assumes of them;
+    /// checked once, at configuration, like `output_parameters_bounded` (`outputs_bounded` may
+    /// then check only what moves: the state and the road).
+    fn model_parameters_bounded(_model: &Self::Model) -> bool {
         true
     }
 }
@@ -150,8 +158,10 @@ pub struct OdeSlave<B: OdeBinding> {
     model: B::Model,
     /// Sorted by value reference (a binary search per output read).
     outputs: Vec<(u32, OutputOf<B::Model>)>,
-    /// `B::output_parameters_bounded` of the outputs.
+    /// `B::output_parameters_bounded` of the outputs and `B::model_parameters_bounded`.
     parameters_bounded: bool,
+    /// The outputs' bound at the end of the step just taken (false: not shown, or no step).
+    stepped_finite: bool,
     calculated: Vec<(u32, f64)>,
     solver: Dopri5,
     /// The exponential stepper when the binding gives a semi-linear split.
@@ -159,8 +169,11 @@ pub struct OdeSlave<B: OdeBinding> {
     /// Time since initialization.
     t: f64,
     x: Vec<f64>,
-    /// The state at the start of the step in progress, to roll a failed step back.
+    /// The state, time and step-size memory at the start of the step in progress or just
+    /// taken, to roll a failed step back or undo a taken one ([`Slave::undo_step`]).
     x_before: Vec<f64>,
+    t_before: f64,
+    memory_before: [f64; 2],
     /// Slots of each road input and of its rate, in the order of `B::road()` (resolved once:
     /// no value-reference lookups per call).
     road_slots: Box<[LineSlots]>,
@@ -178,14 +191,21 @@ impl<B: OdeBinding> OdeSlave<B> {
 
     /// Road values and slopes at the current time (at most [`MAX_ROAD_INPUTS`], checked by
     /// `configure`).
+    #[inline]
     fn road(&self, inputs: &Inputs) -> RoadLines {
+        self.lines(|slots| inputs.line_at(slots))
+    }
+
+    /// The road lines by `line` of each input's slots.
+    #[inline(always)]
+    fn lines(&self, line: impl Fn(LineSlots) -> (f64, f64)) -> RoadLines {
         let mut lines = RoadLines {
             value: [0.0; MAX_ROAD_INPUTS],
             slope: [0.0; MAX_ROAD_INPUTS],
             len: self.road_slots.len(),
         };
         for (j, slots) in self.road_slots.iter().enumerate() {
-            (lines.value[j], lines.slope[j]) = inputs.line_at(*slots);
+            (lines.value[j], lines.slope[j]) = line(*slots);
         }
         lines
     }
@@ -254,6 +274,69 @@ impl<B: OdeBinding> OdeSlave<B> {
         };
         (shifted(d) - shifted(-d)) / (2.0 * d)
     }
+
+    /// The step from (t_before, x_before, memory_before), which `step` set: exponentially
+    /// when the binding gives a split (a refused step goes to Dormand-Prince from the same
+    /// start), else by Dormand-Prince. On failure the state is that of the start again.
+    fn integrate(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
+        let lines = self.road(inputs);
+        let (u0, r) = (lines.value(), lines.slope());
+        if let Some(stepper) = self.exponential.as_mut() {
+            match B::exponential_step(&self.model, stepper, dt, &mut self.x, (u0, r)) {
+                Ok(()) => {
+                    self.t += dt;
+                    return Ok(());
+                }
+                // Refused: Dormand-Prince takes the step from the same start.
+                Err(_) => self.x.copy_from_slice(&self.x_before),
+            }
+        }
+        let (t0, model) = (self.t, &self.model);
+        let mut moved = lines;
+        let u = &mut moved.value[..lines.len];
+        let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
+            for j in 0..u.len() {
+                u[j] = u0[j] + r[j] * (tau - t0);
+            }
+            model.derivatives(tau, x, &Road { value: u, slope: r }, dx);
+        };
+        let result = if model.switches() > 0 {
+            let road = Road {
+                value: u0,
+                slope: r,
+            };
+            integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
+        } else {
+            self.solver
+                .integrate(f, t0, t0 + dt, &mut self.x)
+                .map_err(|e| e.to_string())
+        };
+        let finite = self.x.iter().all(|v| v.is_finite());
+        if let Err(e) = result.and_then(|()| match finite {
+            true => Ok(()),
+            false => Err("the state is no longer finite".to_string()),
+        }) {
+            self.x.copy_from_slice(&self.x_before);
+            self.solver.set_memory(self.memory_before);
+            return Err(e);
+        }
+        self.t = t0 + dt;
+        Ok(())
+    }
+
+    /// `B::outputs_bounded` after a step of `dt`, with the road where the FMI layer moves the
+    /// inputs (along their lines to the step's end).
+    #[inline]
+    fn bounded_at_end(&self, dt: f64, inputs: &Inputs) -> bool {
+        let lines = self.lines(|slots| inputs.line_at_end(slots, dt));
+        let road = Road {
+            value: lines.value(),
+            slope: lines.slope(),
+        };
+        B::outputs_bounded(&self.model, &self.x, &road)
+    }
 }
 
 impl<B: OdeBinding> Slave for OdeSlave<B> {
@@ -276,7 +359,8 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr))?;
         // Stable: of two entries for one value reference the first stays the one read.
         setup.outputs.sort_by_key(|(vr, _)| *vr);
-        let parameters_bounded = B::output_parameters_bounded(&setup.outputs);
+        let parameters_bounded = B::output_parameters_bounded(&setup.outputs)
+            && B::model_parameters_bounded(&setup.model);
         let n = setup.model.dimension();
         if setup.x0.len() != n || setup.x0.iter().any(|v| !v.is_finite()) {
             return Err(format!("the initial state must be {n} finite values"));
@@ -294,10 +378,13 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
             model: setup.model,
             outputs: setup.outputs,
             parameters_bounded,
+            stepped_finite: false,
             calculated: setup.calculated,
+            memory_before: solver.memory(),
             solver,
             exponential,
             t: 0.0,
+            t_before: 0.0,
             x_before: setup.x0.clone(),
             x: setup.x0,
             road_slots: B::road()
@@ -342,54 +429,30 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     /// A transaction: on failure the state and the step-size memory are those of the step's
     /// start, not the integrator's last accepted point inside the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        let lines = self.road(inputs);
-        let (u0, r) = (lines.value(), lines.slope());
-        if let Some(stepper) = self.exponential.as_mut() {
-            self.x_before.copy_from_slice(&self.x);
-            match B::exponential_step(&self.model, stepper, dt, &mut self.x, (u0, r)) {
-                Ok(()) => {
-                    self.t += dt;
-                    return Ok(());
-                }
-                // Refused: Dormand-Prince takes the step from the same start.
-                Err(_) => self.x.copy_from_slice(&self.x_before),
-            }
-        }
-        let (t0, model) = (self.t, &self.model);
-        let mut moved = lines;
-        let u = &mut moved.value[..lines.len];
-        let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
-            for j in 0..u.len() {
-                u[j] = u0[j] + r[j] * (tau - t0);
-            }
-            model.derivatives(tau, x, &Road { value: u, slope: r }, dx);
-        };
+        self.stepped_finite = false;
         self.x_before.copy_from_slice(&self.x);
-        let memory = self.solver.memory();
-        let result = if model.switches() > 0 {
-            let road = Road {
-                value: u0,
-                slope: r,
-            };
-            integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
-                .map(|_| ())
-                .map_err(|e| e.to_string())
-        } else {
-            self.solver
-                .integrate(f, t0, t0 + dt, &mut self.x)
-                .map_err(|e| e.to_string())
-        };
-        let finite = self.x.iter().all(|v| v.is_finite());
-        if let Err(e) = result.and_then(|()| match finite {
-            true => Ok(()),
-            false => Err("the state is no longer finite".to_string()),
-        }) {
-            self.x.copy_from_slice(&self.x_before);
-            self.solver.set_memory(memory);
-            return Err(e);
-        }
-        self.t = t0 + dt;
+        (self.t_before, self.memory_before) = (self.t, self.solver.memory());
+        self.integrate(dt, inputs)?;
+        self.stepped_finite = self.parameters_bounded && self.bounded_at_end(dt, inputs);
         Ok(())
+    }
+
+    #[inline]
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.stepped_finite
+    }
+
+    /// Every step keeps the state, time and step-size memory from before it.
+    #[inline]
+    fn undoes_steps(&self) -> bool {
+        true
+    }
+
+    fn undo_step(&mut self) {
+        self.x.copy_from_slice(&self.x_before);
+        self.t = self.t_before;
+        self.solver.set_memory(self.memory_before);
+        self.stepped_finite = false;
     }
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {

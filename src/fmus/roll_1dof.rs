@@ -119,9 +119,15 @@ impl OdeBinding for Roll1DofFmu {
         stepper.step_fixed::<Roll1Dof, 2, 2, 1>(&model.model, dt, x, u0, r)
     }
 
-    /// Without comfort outputs: the model's bound (the comfort figures are then 0).
+    /// Without comfort outputs: the model's bound (the comfort figures are then 0), its
+    /// parameters' part checked once (`model_parameters_bounded`).
     fn outputs_bounded(model: &Self::Model, x: &[f64], road: &Road) -> bool {
-        Self::semilinear(model).is_some() && model.model.outputs_bounded(x, road)
+        Self::semilinear(model).is_some() && model.model.state_bounded(x, road)
+    }
+
+    /// The model's parameters, for `outputs_bounded`.
+    fn model_parameters_bounded(model: &Self::Model) -> bool {
+        model.model.parameters_bounded()
     }
 
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {

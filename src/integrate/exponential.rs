@@ -289,12 +289,20 @@ impl ExponentialStepper {
         Ok(())
     }
 
-    /// The slot for `dt`, built when missing.
+    /// The slot for `dt`: the one used last (inlined), else [`Self::find_slot`].
+    #[inline(always)]
     fn slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
-        let bits = dt.to_bits();
-        if self.last < self.slots.len() && self.slots[self.last].dt_bits == bits {
-            return Ok(self.last);
+        match self.slots.get(self.last) {
+            Some(slot) if slot.dt_bits == dt.to_bits() => Ok(self.last),
+            _ => self.find_slot(dt),
         }
+    }
+
+    /// The slot for `dt` among the others, built when missing.
+    #[cold]
+    #[inline(never)]
+    fn find_slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
+        let bits = dt.to_bits();
         if let Some(i) = self.slots.iter().position(|s| s.dt_bits == bits) {
             self.last = i;
             return Ok(i);

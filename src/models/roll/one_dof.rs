@@ -191,8 +191,13 @@ impl Roll1Dof {
     /// 1e182 and every output (a few products of a parameter with phi, phi', phi'', phi'^2 or
     /// a road value) below 1e243.
     pub fn outputs_bounded(&self, x: &[f64], road: &Road) -> bool {
-        let rate = self.jet_to(x, road, 2)[1];
-        let parameters = [
+        self.parameters_bounded() && self.state_bounded(x, road)
+    }
+
+    /// The parameters' part of [`Self::outputs_bounded`] (fixed for a model: an FMU checks it
+    /// once).
+    pub fn parameters_bounded(&self) -> bool {
+        [
             self.axles[FRONT].roll_stiffness(),
             self.axles[REAR].roll_stiffness(),
             self.axles[FRONT].roll_damping(),
@@ -202,13 +207,21 @@ impl Roll1Dof {
             self.passenger.height,
             self.passenger.offset,
             self.gravity,
-            rate,
-        ];
+        ]
+        .iter()
+        .all(|v| v.abs() <= OUTPUT_BOUND)
+    }
+
+    /// The state's and road's part of [`Self::outputs_bounded`] (the state, the road and
+    /// phi'), without a branch per value.
+    #[inline]
+    pub fn state_bounded(&self, x: &[f64], road: &Road) -> bool {
+        let rate = self.jet_to(x, road, 2)[1];
         x.iter()
             .chain(road.value)
             .chain(road.slope)
-            .chain(&parameters)
-            .all(|v| v.abs() <= OUTPUT_BOUND)
+            .chain([&rate])
+            .fold(true, |bounded, v| bounded & (v.abs() <= OUTPUT_BOUND))
     }
 
     /// k-th derivative (k <= 2) of output `o`.

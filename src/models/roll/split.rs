@@ -31,15 +31,28 @@ const SERIES: [f64; 10] = {
     c
 };
 
+/// Below this |phi| [`sin_minus_identity`] takes the first 7 terms of the series (to phi^15):
+/// the first left out, phi^17 / 17!, is then below 6 * 0.5^14 / 17! ~ 1e-18 of phi^3 / 6.
+pub const SHORT_SERIES_BOUND: f64 = 0.5;
+
 /// sin(phi) - phi without the cancellation of the difference: its Taylor series for
-/// |phi| < 1 (terms to phi^21, whose size 1/21! ~ 2e-20 is below the last bit of phi^3/6),
-/// else the difference itself.
+/// |phi| < 1 (terms to phi^21, whose size 1/21! ~ 2e-20 is below the last bit of phi^3/6;
+/// below [`SHORT_SERIES_BOUND`] the first 7 terms, by Estrin's scheme: a third of Horner's
+/// chain of dependent operations), else the difference itself.
+#[inline]
 pub fn sin_minus_identity(phi: f64) -> f64 {
-    if phi.abs() >= 1.0 {
-        return phi.sin() - phi;
-    }
     let z = phi * phi;
-    let sum = SERIES.iter().rev().fold(0.0, |sum, c| sum * z + c);
+    let c = &SERIES;
+    let sum = if phi.abs() < SHORT_SERIES_BOUND {
+        let (z2, z4) = (z * z, z * z * (z * z));
+        let low = (c[0] + c[1] * z) + z2 * (c[2] + c[3] * z);
+        let high = (c[4] + c[5] * z) + z2 * c[6];
+        low + z4 * high
+    } else if phi.abs() < 1.0 {
+        c.iter().rev().fold(0.0, |sum, c| sum * z + c)
+    } else {
+        return phi.sin() - phi;
+    };
     phi * z * sum
 }
 
@@ -117,7 +130,7 @@ mod tests {
     /// (to the last bit of phi^3/6).
     #[test]
     fn series_of_sin_minus_identity() {
-        for phi in [-0.999f64, -0.7, -0.3, 0.5, 0.9, 0.999999] {
+        for phi in [-0.999f64, -0.7, -0.4999, -0.3, 0.5, 0.9, 0.999999] {
             let direct = phi.sin() - phi;
             let series = sin_minus_identity(phi);
             assert!((series - direct).abs() <= 1e-14 * direct.abs(), "{phi}");
@@ -125,6 +138,14 @@ mod tests {
         let phi: f64 = 1e-6;
         let series = sin_minus_identity(phi);
         assert!((series + phi.powi(3) / 6.0 - phi.powi(5) / 120.0).abs() <= 1e-16 * phi.powi(3));
+        // Below the bound, the 7 terms by Estrin's scheme agree with all 10 by Horner's to
+        // round-off (a few units in the last place of the sum, ~1.1e-16 each).
+        for phi in [1e-3f64, -0.05, 0.2, 0.35, -0.4999] {
+            let z = phi * phi;
+            let horner = phi * z * SERIES.iter().rev().fold(0.0, |sum, c| sum * z + c);
+            let short = sin_minus_identity(phi);
+            assert!((short - horner).abs() <= 4e-16 * horner.abs(), "{phi}");
+        }
         assert_eq!(sin_minus_identity(0.0), 0.0);
         assert_eq!(sin_minus_identity(1.5), 1.5f64.sin() - 1.5);
     }

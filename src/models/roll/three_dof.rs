@@ -211,7 +211,12 @@ impl Roll3Dof {
     /// parameter with an angle, rate, acceleration or road value, all at most
     /// [`OUTPUT_BOUND`] in magnitude.
     pub fn outputs_bounded(&self, x: &[f64], road: &Road) -> bool {
-        let k = self.kinematics(x, road);
+        self.parameters_bounded() && self.state_bounded(x, road)
+    }
+
+    /// The parameters' part of [`Self::outputs_bounded`] (fixed for a model: an FMU checks it
+    /// once).
+    pub fn parameters_bounded(&self) -> bool {
         let body = &self.body;
         let axle = |i: usize| {
             [
@@ -221,18 +226,27 @@ impl Roll3Dof {
         };
         let tire = |i: usize| [self.tires[i].roll_stiffness(), self.tires[i].roll_damping()];
         let parameters = [body.passenger.height, body.passenger.offset, body.gravity];
+        parameters
+            .iter()
+            .chain(&axle(FRONT))
+            .chain(&axle(REAR))
+            .chain(&tire(FRONT))
+            .chain(&tire(REAR))
+            .all(|v| v.abs() <= OUTPUT_BOUND)
+    }
+
+    /// The part of [`Self::outputs_bounded`] that moves: angles, rates, body acceleration and
+    /// road, without a branch per value.
+    #[inline]
+    pub fn state_bounded(&self, x: &[f64], road: &Road) -> bool {
+        let k = self.kinematics(x, road);
         k.phi
             .iter()
             .chain(&k.rate)
             .chain(&[k.acceleration])
             .chain(road.value)
             .chain(road.slope)
-            .chain(&parameters)
-            .chain(&axle(FRONT))
-            .chain(&axle(REAR))
-            .chain(&tire(FRONT))
-            .chain(&tire(REAR))
-            .all(|v| v.abs() <= OUTPUT_BOUND)
+            .fold(true, |bounded, v| bounded & (v.abs() <= OUTPUT_BOUND))
     }
 
     /// Angles, rates and body acceleration from the first-order state.
