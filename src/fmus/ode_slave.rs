@@ -53,7 +53,7 @@ pub const FLOW_STEP_2: f64 = 1e-4;
 pub const INPUT_STEP: f64 = 1e-6;
 /// Most road inputs an ODE FMU may have: their values and slopes live in fixed arrays, so a step
 /// and an output read allocate nothing.
-pub const MAX_ROAD_INPUTS: usize = 8;
+pub const MAX_ROAD_INPUTS: usize = 4;
 
 /// The road lines at the current time (values u and slopes r), on the stack.
 #[derive(Clone, Copy)]

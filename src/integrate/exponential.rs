@@ -102,6 +102,10 @@ struct Slot {
     /// Per point p (the nodes, then the end): Phi (n x n), G0 = h P_0 B (n x m),
     /// G1 = h^2 P_1 B (n x m), then W_pj (n x q) for each node j; row-major.
     data: Vec<f64>,
+    /// A change of the remainder values summing (in magnitude) to at most this moves no
+    /// stage by more than [`PICARD_TOLERANCE`] atol: min over rows of PICARD_TOLERANCE
+    /// atol_row / (max over nodes of the row's sum of |W|).
+    settled: f64,
 }
 
 /// The exponential collocation stepper of one model (module documentation).
@@ -318,6 +322,7 @@ impl ExponentialStepper {
                 dt_bits: bits,
                 substeps,
                 data: Vec::new(),
+                settled: 0.0,
             });
             self.slots.len() - 1
         } else {
@@ -334,8 +339,28 @@ impl ExponentialStepper {
             return Err(ExponentialError::Transition(e));
         }
         (slot.dt_bits, slot.substeps) = (bits, substeps);
+        self.slots[i].settled = self.settled(&self.slots[i].data);
         self.last = i;
         Ok(i)
+    }
+
+    /// [`Slot::settled`] of the matrices `data`.
+    fn settled(&self, data: &[f64]) -> f64 {
+        let (n, s, q) = (self.n, self.nodes, self.q());
+        let (width, len) = (n + 2 * self.m, self.point_len());
+        let mut limit = f64::INFINITY;
+        for row in 0..n {
+            let sum = (0..s)
+                .map(|i| {
+                    let w = &data[i * len + n * width + row * s * q..][..s * q];
+                    w.iter().map(|w| w.abs()).sum::<f64>()
+                })
+                .fold(0.0, f64::max);
+            if sum > 0.0 {
+                limit = limit.min(PICARD_TOLERANCE * self.atol[row] / sum);
+            }
+        }
+        limit
     }
 
     /// Advances `x` over `dt` for the road u0 + r s (module documentation).
@@ -400,7 +425,7 @@ impl ExponentialStepper {
             for j in 0..m {
                 u[j] = u0[j] + r[j] * (k as f64 * h);
             }
-            self.substep(dims, model, &slot.data, x, &u[..m], r)?;
+            self.substep(dims, model, slot, x, &u[..m], r)?;
         }
         if x.iter().all(|v| v.is_finite()) {
             Ok(())
@@ -415,12 +440,13 @@ impl ExponentialStepper {
         &self,
         dims: D,
         model: &M,
-        data: &[f64],
+        slot: &Slot,
         x: &mut [f64],
         u: &[f64],
         r: &[f64],
     ) -> Result<(), ExponentialError> {
         let (n, m, q) = (dims.n(), dims.m(), dims.q());
+        let data = &slot.data;
         let s = if q == 0 { 0 } else { NODES };
         let (width, stages) = (n + 2 * m, s * q);
         let len = n * width + s * n * q;
@@ -447,14 +473,28 @@ impl ExponentialStepper {
         // Rows of W at point p over the remainder values [N_1; ..; N_s].
         let weights = |p: usize| &data[p * len + n * width..(p + 1) * len];
         let mut stage = xl;
-        let mut values = [0.0; NODES * MAX_REMAINDER];
-        let values = &mut values[..stages];
+        let (mut values, mut previous) =
+            ([0.0; NODES * MAX_REMAINDER], [0.0; NODES * MAX_REMAINDER]);
+        let (values, previous) = (&mut values[..stages], &mut previous[..stages]);
         let atol = &self.atol[..n];
         let mut converged = false;
         for _ in 0..MAX_ITERATIONS {
             for (j, chunk) in values.chunks_exact_mut(q).enumerate() {
                 model.remainder(&stage[j][..n], chunk);
             }
+            // The update this pass would make is at most the change of the remainder values
+            // (from 0 at the first: the stages start at XL) times a row's sum of |W|: when
+            // that is below the Picard tolerance of atol, the stages stand (a NaN goes on).
+            let change: f64 = values
+                .iter()
+                .zip(&*previous)
+                .map(|(v, p)| (v - p).abs())
+                .sum();
+            if change <= slot.settled {
+                converged = true;
+                break;
+            }
+            previous.copy_from_slice(values);
             let mut moved = false;
             for i in 0..s {
                 for (row, w) in weights(i).chunks_exact(stages).enumerate() {
