@@ -34,13 +34,14 @@
 //!   and slope with step [`INPUT_STEP`] (max(1, |u|) scaled); exact up to round-off for outputs
 //!   at most quadratic in the inputs (all outputs of the roll models).
 
+mod flow;
+mod integrate;
+
 use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
-use crate::integrate::{
-    integrate_hybrid, Dopri5, ExponentialError, ExponentialStepper, SemiLinear, Tolerances,
-};
+use crate::integrate::{Dopri5, ExponentialError, ExponentialStepper, SemiLinear, Tolerances};
 pub use crate::integrate::{OdeModel, Road};
 
 /// Relative tolerance when the master sets none.
@@ -213,117 +214,6 @@ impl<B: OdeBinding> OdeSlave<B> {
     fn value(&self, o: OutputOf<B::Model>, t: f64, x: &[f64], u: &[f64], r: &[f64]) -> f64 {
         let road = Road { value: u, slope: r };
         self.model.output(o, t, x, &road)
-    }
-
-    /// Value of `o` at the point reached from (t, x, u) by moving `e` along the flow.
-    fn along_flow(
-        &self,
-        o: OutputOf<B::Model>,
-        e: f64,
-        order: u32,
-        x: &[f64],
-        u: &[f64],
-        r: &[f64],
-    ) -> f64 {
-        let mut dx = vec![0.0; x.len()];
-        let road = Road { value: u, slope: r };
-        self.model.derivatives(self.t, x, &road, &mut dx);
-        let xs: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + e * d).collect();
-        let us: Vec<f64> = u.iter().zip(r).map(|(u, r)| u + e * r).collect();
-        if order == 0 {
-            self.value(o, self.t + e, &xs, &us, r)
-        } else {
-            self.flow_derivative(o, &xs, &us, r)
-        }
-    }
-
-    /// dy/dt by a central difference along the flow (module documentation).
-    fn flow_derivative(&self, o: OutputOf<B::Model>, x: &[f64], u: &[f64], r: &[f64]) -> f64 {
-        let e = FLOW_STEP;
-        (self.along_flow(o, e, 0, x, u, r) - self.along_flow(o, -e, 0, x, u, r)) / (2.0 * e)
-    }
-
-    fn flow_second_derivative(
-        &self,
-        o: OutputOf<B::Model>,
-        x: &[f64],
-        u: &[f64],
-        r: &[f64],
-    ) -> f64 {
-        let e = FLOW_STEP_2;
-        (self.along_flow(o, e, 1, x, u, r) - self.along_flow(o, -e, 1, x, u, r)) / (2.0 * e)
-    }
-
-    /// d y / d u_j (`slope` false) or d y / d r_j (`slope` true) by a central difference.
-    fn input_partial(&self, o: OutputOf<B::Model>, j: usize, slope: bool, inputs: &Inputs) -> f64 {
-        let lines = self.road(inputs);
-        let base = if slope {
-            lines.slope[j]
-        } else {
-            lines.value[j]
-        };
-        let d = INPUT_STEP * base.abs().max(1.0);
-        let shifted = |s: f64| {
-            let mut shifted = lines;
-            if slope {
-                shifted.slope[j] += s
-            } else {
-                shifted.value[j] += s
-            }
-            self.value(o, self.t, &self.x, shifted.value(), shifted.slope())
-        };
-        (shifted(d) - shifted(-d)) / (2.0 * d)
-    }
-
-    /// The step from (t_before, x_before, memory_before), which `step` set: exponentially
-    /// when the binding gives a split (a refused step goes to Dormand-Prince from the same
-    /// start), else by Dormand-Prince. On failure the state is that of the start again.
-    fn integrate(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        let lines = self.road(inputs);
-        let (u0, r) = (lines.value(), lines.slope());
-        if let Some(stepper) = self.exponential.as_mut() {
-            match B::exponential_step(&self.model, stepper, dt, &mut self.x, (u0, r)) {
-                Ok(()) => {
-                    self.t += dt;
-                    return Ok(());
-                }
-                // Refused: Dormand-Prince takes the step from the same start.
-                Err(_) => self.x.copy_from_slice(&self.x_before),
-            }
-        }
-        let (t0, model) = (self.t, &self.model);
-        let mut moved = lines;
-        let u = &mut moved.value[..lines.len];
-        let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
-            for j in 0..u.len() {
-                u[j] = u0[j] + r[j] * (tau - t0);
-            }
-            model.derivatives(tau, x, &Road { value: u, slope: r }, dx);
-        };
-        let result = if model.switches() > 0 {
-            let road = Road {
-                value: u0,
-                slope: r,
-            };
-            integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
-                .map(|_| ())
-                .map_err(|e| e.to_string())
-        } else {
-            self.solver
-                .integrate(f, t0, t0 + dt, &mut self.x)
-                .map_err(|e| e.to_string())
-        };
-        let finite = self.x.iter().all(|v| v.is_finite());
-        if let Err(e) = result.and_then(|()| match finite {
-            true => Ok(()),
-            false => Err("the state is no longer finite".to_string()),
-        }) {
-            self.x.copy_from_slice(&self.x_before);
-            self.solver.set_memory(self.memory_before);
-            return Err(e);
-        }
-        self.t = t0 + dt;
-        Ok(())
     }
 
     /// `B::outputs_bounded` after a step of `dt`, with the road where the FMI layer moves the
