@@ -417,3 +417,6 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;
