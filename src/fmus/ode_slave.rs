@@ -18,6 +18,9 @@
 //!   linear part and the road line exactly, the small remainder to the tolerance, no
 //!   step-size memory. A step it refuses (collocation not converging, too many substeps) is
 //!   integrated by Dormand-Prince as before; the saved state is the same.
+//! - Every step keeps the state, time and step-size memory from before it: the slave undoes a
+//!   step the FMI layer rejects (`Slave::undo_step`; the layer saves nothing before a step),
+//!   and bounds the outputs at the step's end itself (`Slave::stepped_outputs_surely_finite`).
 //! - Integration failure (step-size underflow, non-finite derivatives) returns Err, which the
 //!   FMI layer reports as fmi2Discard.
 //! - Road jumps: a master that connects only the road value makes it jump at communication

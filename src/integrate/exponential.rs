@@ -20,6 +20,9 @@
 //! h^2 |dN/dx| / J, tiny at the substep lengths used. The iteration stops when an update moves
 //! no stage by more than [`PICARD_TOLERANCE`] of the error scale atol + rtol |X|; if it does not
 //! within [`MAX_ITERATIONS`] the step is refused (the slave then integrates it with Dopri5).
+//! A pass whose remainder values changed (from 0 at the first) by less than the step size's
+//! settled limit, PICARD_TOLERANCE atol over the largest row sum of |W|, could move no stage
+//! by more than that: it stops before the stage update (the end point is the same).
 //!
 //! Substeps: a communication step dt is cut into m equal substeps of h <= theta / omega, omega
 //! the model's [`SemiLinear::rate_bound`] (largest rate of the motion, 1/s) and
@@ -28,6 +31,8 @@
 //!
 //! Everything that depends on dt (Phi, the input integrals, the weights W) is computed once per
 //! distinct dt and cached ([`CACHE_SIZE`] step sizes); a step allocates nothing.
+//! [`ExponentialStepper::step_fixed`] takes the model's dimensions as constants (the FMU
+//! bindings' call: the loops unrolled, no bounds checks, the same bits as `step`).
 // Stage arithmetic indexes several parallel arrays by component: plain index loops read best.
 #![allow(clippy::needless_range_loop)]
 
