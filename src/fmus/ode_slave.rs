@@ -18,6 +18,9 @@
 //!   linear part and the road line exactly, the small remainder to the tolerance, no
 //!   step-size memory. A step it refuses (collocation not converging, too many substeps) is
 //!   integrated by Dormand-Prince as before; the saved state is the same.
+//! - Every step keeps the state, time and step-size memory from before it: the slave undoes a
+//!   step the FMI layer rejects (`Slave::undo_step`; the layer saves nothing before a step),
+//!   and bounds the outputs at the step's end itself (`Slave::stepped_outputs_surely_finite`).
 //! - Integration failure (step-size underflow, non-finite derivatives) returns Err, which the
 //!   FMI layer reports as fmi2Discard.
 //! - Road jumps: a master that connects only the road value makes it jump at communication
@@ -34,11 +37,14 @@
 //!   and slope with step [`INPUT_STEP`] (max(1, |u|) scaled); exact up to round-off for outputs
 //!   at most quadratic in the inputs (all outputs of the roll models).
 
+mod flow;
+mod integrate;
+
 use std::marker::PhantomData;
 
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::{Inputs, LineSlots, Slave, Values};
-use crate::integrate::{integrate_hybrid, Dopri5, ExponentialStepper, SemiLinear, Tolerances};
+use crate::integrate::{Dopri5, ExponentialError, ExponentialStepper, SemiLinear, Tolerances};
 pub use crate::integrate::{OdeModel, Road};
 
 /// Relative tolerance when the master sets none.
@@ -51,7 +57,7 @@ pub const FLOW_STEP_2: f64 = 1e-4;
 pub const INPUT_STEP: f64 = 1e-6;
 /// Most road inputs an ODE FMU may have: their values and slopes live in fixed arrays, so a step
 /// and an output read allocate nothing.
-pub const MAX_ROAD_INPUTS: usize = 8;
+pub const MAX_ROAD_INPUTS: usize = 4;
 
 /// The road lines at the current time (values u and slopes r), on the stack.
 #[derive(Clone, Copy)]
@@ -84,8 +90,25 @@ pub trait OdeBinding: 'static {
     fn semilinear(_model: &Self::Model) -> Option<&dyn SemiLinear> {
         None
     }
+    /// One exponential step of the split `semilinear` gives (called only when it gives one);
+    /// a binding overrides it to step its concrete split with its dimensions as constants
+    /// ([`ExponentialStepper::step_fixed`]: the same bits, faster).
+    fn exponential_step(
+        model: &Self::Model,
+        stepper: &mut ExponentialStepper,
+        dt: f64,
+        x: &mut [f64],
+        lines: (&[f64], &[f64]),
+    ) -> Result<(), ExponentialError> {
+        match Self::semilinear(model) {
+            Some(split) => stepper.step(split, dt, x, lines.0, lines.1),
+            None => Err(ExponentialError::Transition("no semi-linear split".into())),
+        }
+    }
     /// Whether every output is certainly finite in state `x` on `road`, by a bound cheaper
-    /// than evaluating them all (the FMI layer's check after every step); false: not shown.
+    /// than evaluating them all (the slave's check at the end of every step, and the FMI
+    /// layer's before one); false: not shown. It may take `output_parameters_bounded` and
+    /// `model_parameters_bounded` as given (the slave checks them once).
     fn outputs_bounded(_model: &Self::Model, _x: &[f64], _road: &Road) -> bool {
         false
     }
@@ -93,6 +116,12 @@ pub trait OdeBinding: 'static {
     /// within what `outputs_bounded` assumes of them; checked once, at configuration (false:
     /// the layer evaluates the outputs after every step).
     fn output_parameters_bounded(_outputs: &[(u32, OutputOf<Self::Model>)]) -> bool {
+        true
+    }
+    /// Whether the model's own parameters are within what `outputs_bounded` assumes of them;
+    /// checked once, at configuration, like `output_parameters_bounded` (`outputs_bounded` may
+    /// then check only what moves: the state and the road).
+    fn model_parameters_bounded(_model: &Self::Model) -> bool {
         true
     }
 }
@@ -133,8 +162,10 @@ pub struct OdeSlave<B: OdeBinding> {
     model: B::Model,
     /// Sorted by value reference (a binary search per output read).
     outputs: Vec<(u32, OutputOf<B::Model>)>,
-    /// `B::output_parameters_bounded` of the outputs.
+    /// `B::output_parameters_bounded` of the outputs and `B::model_parameters_bounded`.
     parameters_bounded: bool,
+    /// The outputs' bound at the end of the step just taken (false: not shown, or no step).
+    stepped_finite: bool,
     calculated: Vec<(u32, f64)>,
     solver: Dopri5,
     /// The exponential stepper when the binding gives a semi-linear split.
@@ -142,8 +173,11 @@ pub struct OdeSlave<B: OdeBinding> {
     /// Time since initialization.
     t: f64,
     x: Vec<f64>,
-    /// The state at the start of the step in progress, to roll a failed step back.
+    /// The state, time and step-size memory at the start of the step in progress or just
+    /// taken, to roll a failed step back or undo a taken one ([`Slave::undo_step`]).
     x_before: Vec<f64>,
+    t_before: f64,
+    memory_before: [f64; 2],
     /// Slots of each road input and of its rate, in the order of `B::road()` (resolved once:
     /// no value-reference lookups per call).
     road_slots: Box<[LineSlots]>,
@@ -161,14 +195,21 @@ impl<B: OdeBinding> OdeSlave<B> {
 
     /// Road values and slopes at the current time (at most [`MAX_ROAD_INPUTS`], checked by
     /// `configure`).
+    #[inline]
     fn road(&self, inputs: &Inputs) -> RoadLines {
+        self.lines(|slots| inputs.line_at(slots))
+    }
+
+    /// The road lines by `line` of each input's slots.
+    #[inline(always)]
+    fn lines(&self, line: impl Fn(LineSlots) -> (f64, f64)) -> RoadLines {
         let mut lines = RoadLines {
             value: [0.0; MAX_ROAD_INPUTS],
             slope: [0.0; MAX_ROAD_INPUTS],
             len: self.road_slots.len(),
         };
         for (j, slots) in self.road_slots.iter().enumerate() {
-            (lines.value[j], lines.slope[j]) = inputs.line_at(*slots);
+            (lines.value[j], lines.slope[j]) = line(*slots);
         }
         lines
     }
@@ -178,64 +219,16 @@ impl<B: OdeBinding> OdeSlave<B> {
         self.model.output(o, t, x, &road)
     }
 
-    /// Value of `o` at the point reached from (t, x, u) by moving `e` along the flow.
-    fn along_flow(
-        &self,
-        o: OutputOf<B::Model>,
-        e: f64,
-        order: u32,
-        x: &[f64],
-        u: &[f64],
-        r: &[f64],
-    ) -> f64 {
-        let mut dx = vec![0.0; x.len()];
-        let road = Road { value: u, slope: r };
-        self.model.derivatives(self.t, x, &road, &mut dx);
-        let xs: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + e * d).collect();
-        let us: Vec<f64> = u.iter().zip(r).map(|(u, r)| u + e * r).collect();
-        if order == 0 {
-            self.value(o, self.t + e, &xs, &us, r)
-        } else {
-            self.flow_derivative(o, &xs, &us, r)
-        }
-    }
-
-    /// dy/dt by a central difference along the flow (module documentation).
-    fn flow_derivative(&self, o: OutputOf<B::Model>, x: &[f64], u: &[f64], r: &[f64]) -> f64 {
-        let e = FLOW_STEP;
-        (self.along_flow(o, e, 0, x, u, r) - self.along_flow(o, -e, 0, x, u, r)) / (2.0 * e)
-    }
-
-    fn flow_second_derivative(
-        &self,
-        o: OutputOf<B::Model>,
-        x: &[f64],
-        u: &[f64],
-        r: &[f64],
-    ) -> f64 {
-        let e = FLOW_STEP_2;
-        (self.along_flow(o, e, 1, x, u, r) - self.along_flow(o, -e, 1, x, u, r)) / (2.0 * e)
-    }
-
-    /// d y / d u_j (`slope` false) or d y / d r_j (`slope` true) by a central difference.
-    fn input_partial(&self, o: OutputOf<B::Model>, j: usize, slope: bool, inputs: &Inputs) -> f64 {
-        let lines = self.road(inputs);
-        let base = if slope {
-            lines.slope[j]
-        } else {
-            lines.value[j]
+    /// `B::outputs_bounded` after a step of `dt`, with the road where the FMI layer moves the
+    /// inputs (along their lines to the step's end).
+    #[inline]
+    fn bounded_at_end(&self, dt: f64, inputs: &Inputs) -> bool {
+        let lines = self.lines(|slots| inputs.line_at_end(slots, dt));
+        let road = Road {
+            value: lines.value(),
+            slope: lines.slope(),
         };
-        let d = INPUT_STEP * base.abs().max(1.0);
-        let shifted = |s: f64| {
-            let mut shifted = lines;
-            if slope {
-                shifted.slope[j] += s
-            } else {
-                shifted.value[j] += s
-            }
-            self.value(o, self.t, &self.x, shifted.value(), shifted.slope())
-        };
-        (shifted(d) - shifted(-d)) / (2.0 * d)
+        B::outputs_bounded(&self.model, &self.x, &road)
     }
 }
 
@@ -259,7 +252,8 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         B::description().check_evaluated(setup.outputs.iter().map(|(vr, _)| *vr))?;
         // Stable: of two entries for one value reference the first stays the one read.
         setup.outputs.sort_by_key(|(vr, _)| *vr);
-        let parameters_bounded = B::output_parameters_bounded(&setup.outputs);
+        let parameters_bounded = B::output_parameters_bounded(&setup.outputs)
+            && B::model_parameters_bounded(&setup.model);
         let n = setup.model.dimension();
         if setup.x0.len() != n || setup.x0.iter().any(|v| !v.is_finite()) {
             return Err(format!("the initial state must be {n} finite values"));
@@ -277,10 +271,13 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
             model: setup.model,
             outputs: setup.outputs,
             parameters_bounded,
+            stepped_finite: false,
             calculated: setup.calculated,
+            memory_before: solver.memory(),
             solver,
             exponential,
             t: 0.0,
+            t_before: 0.0,
             x_before: setup.x0.clone(),
             x: setup.x0,
             road_slots: B::road()
@@ -325,56 +322,30 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
     /// A transaction: on failure the state and the step-size memory are those of the step's
     /// start, not the integrator's last accepted point inside the step.
     fn step(&mut self, dt: f64, inputs: &Inputs) -> Result<(), String> {
-        let lines = self.road(inputs);
-        let (u0, r) = (lines.value(), lines.slope());
-        if let (Some(stepper), Some(split)) =
-            (self.exponential.as_mut(), B::semilinear(&self.model))
-        {
-            self.x_before.copy_from_slice(&self.x);
-            match stepper.step(split, dt, &mut self.x, u0, r) {
-                Ok(()) => {
-                    self.t += dt;
-                    return Ok(());
-                }
-                // Refused: Dormand-Prince takes the step from the same start.
-                Err(_) => self.x.copy_from_slice(&self.x_before),
-            }
-        }
-        let (t0, model) = (self.t, &self.model);
-        let mut moved = lines;
-        let u = &mut moved.value[..lines.len];
-        let f = |tau: f64, x: &[f64], dx: &mut [f64]| {
-            for j in 0..u.len() {
-                u[j] = u0[j] + r[j] * (tau - t0);
-            }
-            model.derivatives(tau, x, &Road { value: u, slope: r }, dx);
-        };
+        self.stepped_finite = false;
         self.x_before.copy_from_slice(&self.x);
-        let memory = self.solver.memory();
-        let result = if model.switches() > 0 {
-            let road = Road {
-                value: u0,
-                slope: r,
-            };
-            integrate_hybrid(&mut self.solver, model, t0, t0 + dt, &mut self.x, &road)
-                .map(|_| ())
-                .map_err(|e| e.to_string())
-        } else {
-            self.solver
-                .integrate(f, t0, t0 + dt, &mut self.x)
-                .map_err(|e| e.to_string())
-        };
-        let finite = self.x.iter().all(|v| v.is_finite());
-        if let Err(e) = result.and_then(|()| match finite {
-            true => Ok(()),
-            false => Err("the state is no longer finite".to_string()),
-        }) {
-            self.x.copy_from_slice(&self.x_before);
-            self.solver.set_memory(memory);
-            return Err(e);
-        }
-        self.t = t0 + dt;
+        (self.t_before, self.memory_before) = (self.t, self.solver.memory());
+        self.integrate(dt, inputs)?;
+        self.stepped_finite = self.parameters_bounded && self.bounded_at_end(dt, inputs);
         Ok(())
+    }
+
+    #[inline]
+    fn stepped_outputs_surely_finite(&self) -> bool {
+        self.stepped_finite
+    }
+
+    /// Every step keeps the state, time and step-size memory from before it.
+    #[inline]
+    fn undoes_steps(&self) -> bool {
+        true
+    }
+
+    fn undo_step(&mut self) {
+        self.x.copy_from_slice(&self.x_before);
+        self.t = self.t_before;
+        self.solver.set_memory(self.memory_before);
+        self.stepped_finite = false;
     }
 
     fn output_derivative(&self, vr: u32, order: u32, inputs: &Inputs) -> Option<f64> {
@@ -449,3 +420,6 @@ impl<B: OdeBinding> Slave for OdeSlave<B> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

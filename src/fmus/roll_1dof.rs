@@ -6,7 +6,7 @@ use crate::comfort::{ComfortOutput, WithComfort};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::Roll1DOF::{vr, Parameters, DESCRIPTION};
-use crate::integrate::{OdeModel, Road, SemiLinear};
+use crate::integrate::{ExponentialError, ExponentialStepper, OdeModel, Road, SemiLinear};
 use crate::models::roll::{Roll1Dof, RollOutput};
 
 pub struct Roll1DofFmu;
@@ -108,9 +108,26 @@ impl OdeBinding for Roll1DofFmu {
         alone.then_some(&model.model as &dyn SemiLinear)
     }
 
-    /// Without comfort outputs: the model's bound (the comfort figures are then 0).
+    /// The model's own split, its dimensions as constants.
+    fn exponential_step(
+        model: &Self::Model,
+        stepper: &mut ExponentialStepper,
+        dt: f64,
+        x: &mut [f64],
+        (u0, r): (&[f64], &[f64]),
+    ) -> Result<(), ExponentialError> {
+        stepper.step_fixed::<Roll1Dof, 2, 2, 1>(&model.model, dt, x, u0, r)
+    }
+
+    /// Without comfort outputs: the model's bound (the comfort figures are then 0), its
+    /// parameters' part checked once (`model_parameters_bounded`).
     fn outputs_bounded(model: &Self::Model, x: &[f64], road: &Road) -> bool {
-        Self::semilinear(model).is_some() && model.model.outputs_bounded(x, road)
+        Self::semilinear(model).is_some() && model.model.state_bounded(x, road)
+    }
+
+    /// The model's parameters, for `outputs_bounded`.
+    fn model_parameters_bounded(model: &Self::Model) -> bool {
+        model.model.parameters_bounded()
     }
 
     fn build(v: &Values) -> Result<OdeSetup<Self::Model>, String> {

@@ -20,6 +20,9 @@
 //! h^2 |dN/dx| / J, tiny at the substep lengths used. The iteration stops when an update moves
 //! no stage by more than [`PICARD_TOLERANCE`] of the error scale atol + rtol |X|; if it does not
 //! within [`MAX_ITERATIONS`] the step is refused (the slave then integrates it with Dopri5).
+//! A pass whose remainder values changed (from 0 at the first) by less than the step size's
+//! settled limit, PICARD_TOLERANCE atol over the largest row sum of |W|, could move no stage
+//! by more than that: it stops before the stage update (the end point is the same).
 //!
 //! Substeps: a communication step dt is cut into m equal substeps of h <= theta / omega, omega
 //! the model's [`SemiLinear::rate_bound`] (largest rate of the motion, 1/s) and
@@ -28,12 +31,16 @@
 //!
 //! Everything that depends on dt (Phi, the input integrals, the weights W) is computed once per
 //! distinct dt and cached ([`CACHE_SIZE`] step sizes); a step allocates nothing.
+//! [`ExponentialStepper::step_fixed`] takes the model's dimensions as constants (the FMU
+//! bindings' call: the loops unrolled, no bounds checks, the same bits as `step`).
 // Stage arithmetic indexes several parallel arrays by component: plain index loops read best.
 #![allow(clippy::needless_range_loop)]
 
-use nalgebra::DMatrix;
+mod dims;
+mod matrices;
 
-use crate::linear::ExactStepper;
+use dims::{Dims, Fixed, Runtime};
+use nalgebra::DMatrix;
 
 /// Gauss-Legendre nodes per substep.
 pub const NODES: usize = 4;
@@ -102,6 +109,10 @@ struct Slot {
     /// Per point p (the nodes, then the end): Phi (n x n), G0 = h P_0 B (n x m),
     /// G1 = h^2 P_1 B (n x m), then W_pj (n x q) for each node j; row-major.
     data: Vec<f64>,
+    /// A change of the remainder values summing (in magnitude) to at most this moves no
+    /// stage by more than [`PICARD_TOLERANCE`] atol: min over rows of PICARD_TOLERANCE
+    /// atol_row / (max over nodes of the row's sum of |W|).
+    settled: f64,
 }
 
 /// The exponential collocation stepper of one model (module documentation).
@@ -121,49 +132,6 @@ pub struct ExponentialStepper {
     /// Slot used last, and the next one to replace when full.
     last: usize,
     next: usize,
-}
-
-/// The s Gauss-Legendre nodes on [0, 1].
-fn gauss_nodes(s: usize) -> Vec<f64> {
-    match s {
-        0 => vec![],
-        4 => {
-            let (a, b) = (3.0 / 7.0, 2.0 / 7.0 * (6.0f64 / 5.0).sqrt());
-            let r = [
-                -(a + b).sqrt(),
-                -(a - b).sqrt(),
-                (a - b).sqrt(),
-                (a + b).sqrt(),
-            ];
-            r.iter().map(|x| (1.0 + x) / 2.0).collect()
-        }
-        _ => unreachable!("only 0 or {NODES} nodes"),
-    }
-}
-
-/// Monomial coefficients L_jk of the Lagrange basis polynomials l_j of `nodes`.
-fn lagrange(nodes: &[f64]) -> Vec<Vec<f64>> {
-    (0..nodes.len())
-        .map(|j| {
-            let mut p = vec![1.0];
-            for (_, c) in nodes.iter().enumerate().filter(|(k, _)| *k != j) {
-                let d = nodes[j] - c;
-                // p * (tau - c) / d
-                let mut q = vec![0.0; p.len() + 1];
-                for (i, v) in p.iter().enumerate() {
-                    q[i + 1] += v / d;
-                    q[i] -= c * v / d;
-                }
-                p = q;
-            }
-            p
-        })
-        .collect()
-}
-
-/// k!
-fn factorial(k: usize) -> f64 {
-    (1..=k).map(|i| i as f64).product()
 }
 
 impl ExponentialStepper {
@@ -236,65 +204,20 @@ impl ExponentialStepper {
         Ok(m as usize)
     }
 
-    /// The matrices of substep h = dt / substeps at every point (module documentation).
-    fn build(&self, dt: f64, substeps: usize, data: &mut Vec<f64>) -> Result<(), String> {
-        let (n, s) = (self.n, self.nodes);
-        let h = dt / substeps as f64;
-        let chain = s.max(2);
-        let size = n * (1 + chain);
-        let mut aug = DMatrix::zeros(size, size);
-        aug.view_mut((0, 0), (n, n)).copy_from(&(&self.a * h));
-        for k in 0..chain {
-            for i in 0..n {
-                aug[(k * n + i, (k + 1) * n + i)] = 1.0;
-            }
+    /// The slot for `dt`: the one used last (inlined), else [`Self::find_slot`].
+    #[inline(always)]
+    fn slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
+        match self.slots.get(self.last) {
+            Some(slot) if slot.dt_bits == dt.to_bits() => Ok(self.last),
+            _ => self.find_slot(dt),
         }
-        let stepper = ExactStepper::new(aug, n);
-        let nodes = gauss_nodes(s);
-        let basis = lagrange(&nodes);
-        let points: Vec<f64> = nodes.iter().copied().chain([1.0]).collect();
-        data.clear();
-        for c in points {
-            let e = stepper.transition(c)?;
-            let block = |k: usize| e.view((0, (k + 1) * n), (n, n)).into_owned();
-            let phi = e.view((0, 0), (n, n)).into_owned();
-            let g0 = block(0) * &self.b * h;
-            let g1 = block(1) * &self.b * (h * h);
-            let weights: Vec<DMatrix<f64>> = basis
-                .iter()
-                .map(|l| {
-                    let mut w = DMatrix::zeros(n, n);
-                    for (k, coefficient) in l.iter().enumerate() {
-                        w += block(k) * (h * coefficient * factorial(k));
-                    }
-                    w
-                })
-                .collect();
-            // Rows [Phi G0 G1] over z = [x; u; r], then rows of W over [N_1; ..; N_s].
-            for i in 0..n {
-                data.extend(
-                    phi.row(i)
-                        .iter()
-                        .chain(g0.row(i).iter())
-                        .chain(g1.row(i).iter()),
-                );
-            }
-            for i in 0..n {
-                for w in &weights {
-                    data.extend(self.support.iter().map(|&k| w[(i, k)]));
-                }
-            }
-        }
-        debug_assert_eq!(data.len(), (s + 1) * self.point_len());
-        Ok(())
     }
 
-    /// The slot for `dt`, built when missing.
-    fn slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
+    /// The slot for `dt` among the others, built when missing.
+    #[cold]
+    #[inline(never)]
+    fn find_slot(&mut self, dt: f64) -> Result<usize, ExponentialError> {
         let bits = dt.to_bits();
-        if self.last < self.slots.len() && self.slots[self.last].dt_bits == bits {
-            return Ok(self.last);
-        }
         if let Some(i) = self.slots.iter().position(|s| s.dt_bits == bits) {
             self.last = i;
             return Ok(i);
@@ -310,6 +233,7 @@ impl ExponentialStepper {
                 dt_bits: bits,
                 substeps,
                 data: Vec::new(),
+                settled: 0.0,
             });
             self.slots.len() - 1
         } else {
@@ -326,28 +250,74 @@ impl ExponentialStepper {
             return Err(ExponentialError::Transition(e));
         }
         (slot.dt_bits, slot.substeps) = (bits, substeps);
+        self.slots[i].settled = self.settled(&self.slots[i].data);
         self.last = i;
         Ok(i)
     }
 
     /// Advances `x` over `dt` for the road u0 + r s (module documentation).
-    pub fn step(
+    pub fn step<M: SemiLinear + ?Sized>(
         &mut self,
-        model: &dyn SemiLinear,
+        model: &M,
         dt: f64,
         x: &mut [f64],
         u0: &[f64],
         r: &[f64],
     ) -> Result<(), ExponentialError> {
+        let dims = Runtime {
+            n: self.n,
+            m: self.m,
+            q: self.q(),
+        };
+        self.step_in(dims, model, dt, x, u0, r)
+    }
+
+    /// [`Self::step`] with the dimensions as constants: N states, U inputs, Q remainder
+    /// components (the same arithmetic in the same order, so the same bits, with the loops
+    /// unrolled and no bounds checks). A model of other dimensions takes [`Self::step`].
+    #[inline]
+    pub fn step_fixed<M: SemiLinear + ?Sized, const N: usize, const U: usize, const Q: usize>(
+        &mut self,
+        model: &M,
+        dt: f64,
+        x: &mut [f64],
+        u0: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        if (self.n, self.m, self.q()) == (N, U, Q) && N <= MAX_STATES && U <= MAX_STATES {
+            self.step_in(Fixed::<N, U, Q>, model, dt, x, u0, r)
+        } else {
+            self.step(model, dt, x, u0, r)
+        }
+    }
+
+    #[inline(always)]
+    fn step_in<D: Dims, M: SemiLinear + ?Sized>(
+        &mut self,
+        dims: D,
+        model: &M,
+        dt: f64,
+        x: &mut [f64],
+        u0: &[f64],
+        r: &[f64],
+    ) -> Result<(), ExponentialError> {
+        let (n, m) = (dims.n(), dims.m());
+        if x.len() != n || u0.len() != m || r.len() != m {
+            return Err(ExponentialError::Transition(format!(
+                "{} states and {} road lines given, the model has {n} and {m}",
+                x.len(),
+                u0.len()
+            )));
+        }
         let i = self.slot(dt)?;
         let slot = &self.slots[i];
         let h = dt / slot.substeps as f64;
         let mut u = [0.0; MAX_STATES];
         for k in 0..slot.substeps {
-            for j in 0..self.m {
+            for j in 0..m {
                 u[j] = u0[j] + r[j] * (k as f64 * h);
             }
-            self.substep(model, &slot.data, x, &u[..self.m], r)?;
+            self.substep(dims, model, slot, x, &u[..m], r)?;
         }
         if x.iter().all(|v| v.is_finite()) {
             Ok(())
@@ -357,16 +327,24 @@ impl ExponentialStepper {
     }
 
     /// One substep from x (u: the road at its start).
-    fn substep(
+    #[inline(always)]
+    fn substep<D: Dims, M: SemiLinear + ?Sized>(
         &self,
-        model: &dyn SemiLinear,
-        data: &[f64],
+        dims: D,
+        model: &M,
+        slot: &Slot,
         x: &mut [f64],
         u: &[f64],
         r: &[f64],
     ) -> Result<(), ExponentialError> {
-        let (n, m, s, q) = (self.n, self.m, self.nodes, self.q());
-        let (len, width, stages) = (self.point_len(), n + 2 * m, s * q);
+        let (n, m, q) = (dims.n(), dims.m(), dims.q());
+        let data = &slot.data;
+        let s = if q == 0 { 0 } else { NODES };
+        let (width, stages) = (n + 2 * m, s * q);
+        let len = n * width + s * n * q;
+        // One check of the length: the slices below are then within it.
+        let data = &data[..(s + 1) * len];
+        let (x, u, r) = (&mut x[..n], &u[..m], &r[..m]);
         let mut z = [0.0; 3 * MAX_STATES];
         z[..n].copy_from_slice(x);
         z[n..n + m].copy_from_slice(u);
@@ -376,7 +354,7 @@ impl ExponentialStepper {
         let mut xl = [[0.0; MAX_STATES]; NODES + 1];
         for (p, out) in xl.iter_mut().enumerate().take(s + 1) {
             let d = &data[p * len..p * len + n * width];
-            for (row, o) in d.chunks_exact(width).zip(out.iter_mut()) {
+            for (row, o) in d.chunks_exact(width).zip(out[..n].iter_mut()) {
                 *o = dot(row, z);
             }
         }
@@ -387,17 +365,33 @@ impl ExponentialStepper {
         // Rows of W at point p over the remainder values [N_1; ..; N_s].
         let weights = |p: usize| &data[p * len + n * width..(p + 1) * len];
         let mut stage = xl;
-        let mut values = [0.0; NODES * MAX_REMAINDER];
+        let (mut values, mut previous) =
+            ([0.0; NODES * MAX_REMAINDER], [0.0; NODES * MAX_REMAINDER]);
+        let (values, previous) = (&mut values[..stages], &mut previous[..stages]);
+        let atol = &self.atol[..n];
         let mut converged = false;
         for _ in 0..MAX_ITERATIONS {
-            for (j, chunk) in values[..stages].chunks_exact_mut(q).enumerate() {
+            for (j, chunk) in values.chunks_exact_mut(q).enumerate() {
                 model.remainder(&stage[j][..n], chunk);
             }
+            // The update this pass would make is at most the change of the remainder values
+            // (from 0 at the first: the stages start at XL) times a row's sum of |W|: when
+            // that is below the Picard tolerance of atol, the stages stand (a NaN goes on).
+            let change: f64 = values
+                .iter()
+                .zip(&*previous)
+                .map(|(v, p)| (v - p).abs())
+                .sum();
+            if change <= slot.settled {
+                converged = true;
+                break;
+            }
+            previous.copy_from_slice(values);
             let mut moved = false;
             for i in 0..s {
                 for (row, w) in weights(i).chunks_exact(stages).enumerate() {
-                    let v = xl[i][row] + dot(w, &values[..stages]);
-                    let scale = self.atol[row] + self.rtol * v.abs();
+                    let v = xl[i][row] + dot(w, values);
+                    let scale = atol[row] + self.rtol * v.abs();
                     // A NaN update counts as moved: it never converges.
                     let d = (v - stage[i][row]).abs();
                     moved |= d > PICARD_TOLERANCE * scale || d.is_nan();
@@ -417,7 +411,7 @@ impl ExponentialStepper {
             .zip(weights(s).chunks_exact(stages))
             .zip(&xl[s])
         {
-            *o = l + dot(w, &values[..stages]);
+            *o = l + dot(w, values);
         }
         Ok(())
     }
@@ -427,3 +421,6 @@ impl ExponentialStepper {
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
+
+#[cfg(test)]
+mod tests;
