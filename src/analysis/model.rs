@@ -175,13 +175,7 @@ fn roll_1dof_linearised(v: &Values) -> Result<LinearSetup, String> {
 
 /// A body-only observation of the 3-DOF roll model as one of the 1-DOF model.
 fn shrink(o: &Observation) -> Observation {
-    Observation {
-        q: o.q.rows(0, 1).into_owned(),
-        qdot: o.qdot.rows(0, 1).into_owned(),
-        qddot: o.qddot.rows(0, 1).into_owned(),
-        h: o.h.clone(),
-        hdot: o.hdot.clone(),
-    }
+    o.first_coordinates(1)
 }
 
 impl Model {
@@ -331,16 +325,8 @@ fn coordinate_names(system: &SecondOrderSystem, outputs: &[NamedOutput]) -> Vec<
         .map(|i| {
             outputs
                 .iter()
-                .find(|o| is_coordinate(&o.observation, i))
+                .find(|o| o.observation.is_coordinate(i))
                 .map_or_else(|| format!("q{i}"), |o| o.name.to_string())
         })
         .collect()
-}
-
-fn is_coordinate(o: &Observation, i: usize) -> bool {
-    let unit = |k: usize| if k == i { 1.0 } else { 0.0 };
-    o.q.iter().enumerate().all(|(k, v)| *v == unit(k))
-        && [&o.qdot, &o.qddot, &o.h, &o.hdot]
-            .iter()
-            .all(|v| v.iter().all(|x| *x == 0.0))
 }

@@ -44,8 +44,13 @@ pub fn harmonic(model: &Model, omega: f64) -> Result<Harmonic, String> {
             omega
         )
     })?;
+    let dense: Vec<_> = model
+        .outputs
+        .iter()
+        .map(|o| o.observation.dense())
+        .collect();
     let outputs = DMatrix::from_fn(model.outputs.len(), m, |k, j| {
-        let o = &model.outputs[k].observation;
+        let o = &dense[k];
         let q = coordinates.column(j);
         let dot = |a: &DVector<f64>| -> Complex { (0..n).map(|i| q[i] * a[i]).sum() };
         dot(&o.q) + iw * dot(&o.qdot) - dot(&o.qddot) * w2 + o.h[j] + iw * o.hdot[j]

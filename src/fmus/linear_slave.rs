@@ -300,41 +300,47 @@ impl<B: LinearBinding> LinearSlave<B> {
         for (vr, _, _) in &setup.comfort.figures {
             row_of_vr[*vr as usize] = COMFORT_ROW;
         }
-        let mut base: Vec<DVector<f64>> = Vec::new();
-        let mut rows_of: Vec<(u32, DVector<f64>)> = Vec::with_capacity(setup.outputs.len());
+        // Every row in one buffer, in the order each value reference is first declared (no
+        // allocation per output, issue 13).
+        let (n, m) = (setup.system.dofs(), setup.system.inputs());
+        let width = 2 * n + 2 * m;
+        let mut vrs: Vec<u32> = Vec::with_capacity(setup.outputs.len());
+        let mut rows = vec![0.0; setup.outputs.len() * width];
         let mut scratch = RowScratch::default();
         for (vr, observation) in &setup.outputs {
-            let row = OutputRow::augmented_row(&setup.system, space, observation, &mut scratch);
             // A value reference declared twice: the later observation wins, as before.
-            match rows_of.iter_mut().find(|(v, _)| v == vr) {
-                Some(existing) => existing.1 = row,
-                None => rows_of.push((*vr, row)),
-            }
+            let k = vrs.iter().position(|v| v == vr).unwrap_or_else(|| {
+                vrs.push(*vr);
+                vrs.len() - 1
+            });
+            let row = &mut rows[k * width..(k + 1) * width];
+            OutputRow::augmented_row_into(&setup.system, space, observation, &mut scratch, row);
         }
         // Outputs with the same row (the zero rows of the switched-off nonlinear elements,
-        // a state that is also an output) share it: less memory per instance (issue 13).
-        for (vr, row) in rows_of {
-            let index = match base.iter().position(|b| *b == row) {
-                Some(i) => i,
-                None => {
-                    base.push(row);
-                    base.len() - 1
-                }
-            };
-            row_of_vr[vr as usize] = index as u8;
+        // a state that is also an output) share it: less memory per instance (issue 13). The
+        // distinct rows are moved to the front, in order.
+        let mut distinct = 0;
+        for (k, vr) in vrs.iter().enumerate() {
+            let row = k * width..(k + 1) * width;
+            let index = (0..distinct)
+                .position(|b| rows[b * width..(b + 1) * width] == rows[row.clone()])
+                .unwrap_or_else(|| {
+                    rows.copy_within(row, distinct * width);
+                    distinct += 1;
+                    distinct - 1
+                });
+            row_of_vr[*vr as usize] = index as u8;
         }
-        if base.len() > MAX_ROWS {
+        if distinct > MAX_ROWS {
             return Err(format!(
-                "the model has {} distinct outputs, more than the {MAX_ROWS} supported",
-                base.len()
+                "the model has {distinct} distinct outputs, more than the {MAX_ROWS} supported"
             ));
         }
-        let mut rows = Vec::with_capacity(base.iter().map(|w| w.len()).sum());
-        base.iter()
-            .for_each(|w| rows.extend_from_slice(w.as_slice()));
+        rows.truncate(distinct * width);
+        rows.shrink_to_fit();
         Ok(PackedRows {
             rows,
-            outputs: base.len(),
+            outputs: distinct,
             row_of_vr: row_of_vr.into_boxed_slice(),
         })
     }

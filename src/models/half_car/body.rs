@@ -72,11 +72,10 @@ impl PitchBody {
 
 impl AxleSuspension {
     pub fn validate(&self, axle: &str) -> Result<(), String> {
-        positive(&format!("{axle}.spring_stiffness"), self.spring_stiffness)?;
-        non_negative(
-            &format!("{axle}.damping_coefficient"),
-            self.damping_coefficient,
-        )
+        // The axle named only in an error: no string formed when valid (issue 13, set-up).
+        let named = |e: String| format!("{axle}.{e}");
+        positive("spring_stiffness", self.spring_stiffness).map_err(named)?;
+        non_negative("damping_coefficient", self.damping_coefficient).map_err(named)
     }
 }
 

@@ -31,9 +31,11 @@ pub struct Axle {
 impl Axle {
     pub fn validate(&self, axle: &str) -> Result<(), String> {
         self.suspension.validate(axle)?;
-        positive(&format!("{axle}.unsprung_mass"), self.unsprung_mass)?;
-        positive(&format!("{axle}.tire_stiffness"), self.tire_stiffness)?;
-        non_negative(&format!("{axle}.tire_damping"), self.tire_damping)
+        // The axle named only in an error: no string formed when valid (issue 13, set-up).
+        let named = |e: String| format!("{axle}.{e}");
+        positive("unsprung_mass", self.unsprung_mass).map_err(named)?;
+        positive("tire_stiffness", self.tire_stiffness).map_err(named)?;
+        non_negative("tire_damping", self.tire_damping).map_err(named)
     }
 }
 

@@ -188,15 +188,8 @@ impl HalfCar2Dof {
     }
     /// Dynamic tire load with rigid tires: suspension plus interconnection force at the axle.
     pub fn tire_force(&self, j: usize) -> Observation {
-        let s = self.suspension_force(j);
-        let i = self.interconnection_force(j);
-        Observation {
-            q: s.q + i.q,
-            qdot: s.qdot + i.qdot,
-            qddot: s.qddot + i.qddot,
-            h: s.h + i.h,
-            hdot: s.hdot + i.hdot,
-        }
+        self.suspension_force(j)
+            .plus(&self.interconnection_force(j))
     }
 }
 
