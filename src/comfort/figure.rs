@@ -28,6 +28,16 @@ impl<C> Default for ComfortSpec<C> {
 }
 
 impl<C> ComfortSpec<C> {
+    /// An empty spec with room for the largest one (the roll models': 10 channels, 34
+    /// figures): no regrowth while a binding declares it (issue 13, set-up).
+    pub fn with_room() -> Self {
+        ComfortSpec {
+            enabled: false,
+            channels: Vec::with_capacity(12),
+            figures: Vec::with_capacity(40),
+        }
+    }
+
     pub fn channel(mut self, signal: C, weighting: Option<Weighting>) -> Self {
         self.channels.push((signal, weighting));
         self

@@ -22,7 +22,7 @@ macro_rules! quarter_car_comfort {
         let (body_a, load) = ($body_a, $static_load);
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
-            ..ComfortSpec::default()
+            ..ComfortSpec::with_room()
         }
         .channel(body_a.clone(), Some(Weighting::Wk))
         .figure($vr::COMFORT_BODY_A_W, Figure::Signal)
@@ -63,7 +63,7 @@ macro_rules! half_car_comfort {
         let [front_deflection, rear_deflection] = $deflections;
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
-            ..ComfortSpec::default()
+            ..ComfortSpec::with_room()
         }
         .channel(heave.clone(), Some(Weighting::Wk))
         .figure($vr::COMFORT_BODY_A_W, Figure::Signal)
@@ -137,7 +137,7 @@ macro_rules! roll_comfort {
         let [front, rear] = $deflections;
         ComfortSpec {
             enabled: $values.get($vr::COMFORT_ENABLED) != 0.0,
-            ..ComfortSpec::default()
+            ..ComfortSpec::with_room()
         }
         .channel(lateral.clone(), Some(Weighting::Wd))
         .figure($vr::COMFORT_PASSENGER_LATERAL_A_W, Figure::Signal)

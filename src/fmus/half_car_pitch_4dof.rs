@@ -11,7 +11,7 @@ use super::static_load::{PlusStatic, StaticLoads};
 use crate::fmi2::description::ModelDescription;
 use crate::fmi2::slave::Values;
 use crate::generated::HalfCarPitch4DOF::{vr, Parameters, DESCRIPTION};
-use crate::linear::Observation;
+use crate::linear::{Observation, SecondOrderSystem};
 use crate::models::checks::hz;
 use crate::models::half_car::{Axle, BeamMotion, HalfCar4Dof, HalfCarSummary};
 
@@ -34,8 +34,8 @@ impl LinearBinding for HalfCarPitch4DofFmu {
     }
 
     fn build(v: &Values) -> Result<LinearSetup, String> {
-        let (car, summary) = linear_car(v)?;
-        let (body, system) = (car.body, car.system());
+        let (car, system, summary) = linear_car_and_system(v)?;
+        let body = car.body;
         let (hop_front, hop_rear) =
             car.wheel_hop_frequencies_from(&summary.natural_frequencies, &summary.mode_shapes);
         let (a, b) = (body.front_distance, -body.rear_distance);
@@ -111,6 +111,13 @@ impl LinearBinding for HalfCarPitch4DofFmu {
 
 /// The linear car of the current values (checked) and its summary.
 pub fn linear_car(v: &Values) -> Result<(HalfCar4Dof, HalfCarSummary), String> {
+    linear_car_and_system(v).map(|(car, _, summary)| (car, summary))
+}
+
+/// [`linear_car`] with the car's system, formed once for both (issue 13, set-up).
+fn linear_car_and_system(
+    v: &Values,
+) -> Result<(HalfCar4Dof, SecondOrderSystem, HalfCarSummary), String> {
     let p = Parameters::from_values(v);
     let (body, front, rear) = half_car_parameters!(p);
     let axle = |suspension, unsprung_mass, tire_stiffness, tire_damping| Axle {
@@ -136,8 +143,9 @@ pub fn linear_car(v: &Values) -> Result<(HalfCar4Dof, HalfCarSummary), String> {
         seat_position: p.seat_position,
     };
     car.validate()?;
-    let summary = HalfCarSummary::new(&body, &front, &rear, &car.system());
-    Ok((car, summary))
+    let system = car.system();
+    let summary = HalfCarSummary::new(&body, &front, &rear, &system);
+    Ok((car, system, summary))
 }
 
 /// The static axle loads (front, rear) of the current values and their car's summary.

@@ -6,6 +6,8 @@
 
 pub mod comfort_outputs;
 pub mod either_slave;
+#[cfg(test)]
+mod linear_rows_tests;
 pub mod linear_slave;
 pub mod ode_slave;
 
