@@ -319,13 +319,24 @@ impl<B: LinearBinding> LinearSlave<B> {
         // Outputs with the same row (the zero rows of the switched-off nonlinear elements,
         // a state that is also an output) share it: less memory per instance (issue 13). The
         // distinct rows are moved to the front, in order.
+        // Equal rows have their non-zero entries (NaN counts) at the same places: the first
+        // one's place and their count, compared first, spare most full comparisons.
+        let signature = |row: &[f64]| {
+            let first = row.iter().position(|v| *v != 0.0);
+            (first, row.iter().filter(|v| **v != 0.0).count())
+        };
+        let mut signatures = Vec::with_capacity(vrs.len());
         let mut distinct = 0;
         for (k, vr) in vrs.iter().enumerate() {
             let row = k * width..(k + 1) * width;
+            let key = signature(&rows[row.clone()]);
             let index = (0..distinct)
-                .position(|b| rows[b * width..(b + 1) * width] == rows[row.clone()])
+                .position(|b| {
+                    signatures[b] == key && rows[b * width..(b + 1) * width] == rows[row.clone()]
+                })
                 .unwrap_or_else(|| {
                     rows.copy_within(row, distinct * width);
+                    signatures.push(key);
                     distinct += 1;
                     distinct - 1
                 });

@@ -246,13 +246,28 @@ impl RowScratch {
         }
     }
 
-    /// The dense weights of `o` into the scratch.
+    /// The dense weights of `o` into the scratch, in one pass over the terms (each
+    /// coordinate's terms summed in order, from 0, as [`Observation::weights_into`]).
     fn load(&mut self, o: &Observation) {
-        o.weights_into(Coordinate::Q, self.q.as_mut_slice());
-        o.weights_into(Coordinate::Qd, self.qdot.as_mut_slice());
-        o.weights_into(Coordinate::Qdd, self.qddot.as_mut_slice());
-        o.weights_into(Coordinate::H, self.h.as_mut_slice());
-        o.weights_into(Coordinate::Hd, self.hdot.as_mut_slice());
+        for v in [
+            &mut self.q,
+            &mut self.qdot,
+            &mut self.qddot,
+            &mut self.h,
+            &mut self.hdot,
+        ] {
+            v.fill(0.0);
+        }
+        for t in o.terms() {
+            let v = match t.kind {
+                Coordinate::Q => &mut self.q,
+                Coordinate::Qd => &mut self.qdot,
+                Coordinate::Qdd => &mut self.qddot,
+                Coordinate::H => &mut self.h,
+                Coordinate::Hd => &mut self.hdot,
+            };
+            v[t.index as usize] += t.weight;
+        }
     }
 }
 
