@@ -347,10 +347,10 @@ impl<B: LinearBinding> LinearSlave<B> {
                 "the model has {distinct} distinct outputs, more than the {MAX_ROWS} supported"
             ));
         }
-        rows.truncate(distinct * width);
-        rows.shrink_to_fit();
+        // Kept per instance: a block of exactly the distinct rows (a shrinking realloc may
+        // keep the larger block).
         Ok(PackedRows {
-            rows,
+            rows: rows[..distinct * width].to_vec(),
             outputs: distinct,
             row_of_vr: row_of_vr.into_boxed_slice(),
         })
