@@ -225,3 +225,71 @@ pub fn augmented_matrix(space: &StateSpace) -> DMatrix<f64> {
         .copy_from(&DMatrix::identity(m, m));
     aug
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Past the inline terms (12 terms, several on one coordinate, a -0.0 weight) the dense
+    /// form is each coordinate's terms summed in order from 0, as the dense vectors were
+    /// accumulated; `plus` is the sum of the two dense forms and `first_coordinates` keeps the
+    /// first coordinates and every input, bit for bit.
+    #[test]
+    fn dense_form_plus_and_restriction_bit_for_bit() {
+        let weights = [
+            0.1,
+            1e16,
+            -1e16,
+            0.3,
+            -0.0,
+            7.0,
+            2.5e-3,
+            -4.0,
+            9.0,
+            1.0 / 3.0,
+            5.0,
+            -2.0,
+        ];
+        let mut a = Observation::zero(3, 2);
+        let mut expected = [DVector::zeros(3), DVector::zeros(3), DVector::zeros(3)];
+        let mut h = DVector::zeros(2);
+        for (k, w) in weights.iter().enumerate() {
+            let i = k % 3;
+            a = match k % 4 {
+                0 => a.q(i, *w),
+                1 => a.qd(i, *w),
+                2 => a.qdd(i, *w),
+                _ => a.h(k % 2, *w),
+            };
+            match k % 4 {
+                3 => h[k % 2] += *w,
+                kind => expected[kind][i] += *w,
+            }
+        }
+        assert!(!a.more.is_empty(), "the test goes past the inline terms");
+        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let d = a.dense();
+        for (got, want) in [(&d.q, &expected[0]), (&d.qdot, &expected[1])] {
+            assert_eq!(bits(got), bits(want));
+        }
+        assert_eq!(bits(&d.qddot), bits(&expected[2]));
+        assert_eq!(bits(&d.h), bits(&h));
+        let b = Observation::zero(3, 2)
+            .q(0, 0.7)
+            .q(0, 1e-17)
+            .hd(1, -3.0)
+            .qdd(2, 0.25);
+        let (sum, db) = (a.plus(&b).dense(), b.dense());
+        assert_eq!(bits(&sum.q), bits(&(&d.q + &db.q)));
+        assert_eq!(bits(&sum.qdot), bits(&(&d.qdot + &db.qdot)));
+        assert_eq!(bits(&sum.qddot), bits(&(&d.qddot + &db.qddot)));
+        assert_eq!(bits(&sum.h), bits(&(&d.h + &db.h)));
+        assert_eq!(bits(&sum.hdot), bits(&(&d.hdot + &db.hdot)));
+        let first = a.first_coordinates(1).dense();
+        assert_eq!(bits(&first.q), bits(&d.q.rows(0, 1).into_owned()));
+        assert_eq!(bits(&first.qddot), bits(&d.qddot.rows(0, 1).into_owned()));
+        assert_eq!(bits(&first.h), bits(&d.h));
+        assert!(Observation::zero(3, 2).q(1, 1.0).is_coordinate(1));
+        assert!(!Observation::zero(3, 2).q(1, 1.0).h(0, 0.1).is_coordinate(1));
+    }
+}
