@@ -6,7 +6,7 @@
 //! Each worker is pinned to a CPU of its own (thread k to the k-th CPU the process may use), so
 //! the scheduler does not stack both on one vCPU. A virtual machine's second vCPU is not always
 //! there, though: every repetition also times a control, a plain arithmetic loop that shares
-//! nothing, on one and on two threads. Its speed-up is the most the machine gave at that moment;
+//! nothing and runs as long as the FMU's cycles, on one and on two threads. Its speed-up is the most the machine gave at that moment;
 //! the FMU's speed-up is only conclusive where the control's reaches the target.
 
 use std::hint::black_box;
@@ -73,8 +73,8 @@ fn wall_ns<W>(
     })
 }
 
-/// The control: `steps` rounds of a short dependent arithmetic chain in registers (about the
-/// time of a cheap FMU cycle), sharing nothing with the other thread.
+/// The control: `steps` rounds of a short dependent arithmetic chain in registers, sharing
+/// nothing with the other thread.
 fn spin(state: &mut u64, steps: usize) {
     let mut x = *state;
     for _ in 0..steps {
@@ -90,7 +90,7 @@ fn spin(state: &mut u64, steps: usize) {
 }
 
 /// Wall ns per cycle on one thread and on two (each thread `steps` cycles), and the same for
-/// the control loop, `reps` runs of each, interleaved.
+/// the control loop run as long, `reps` runs of each, interleaved.
 pub struct Scaling {
     pub one: Sample,
     pub two: Sample,
@@ -125,7 +125,13 @@ pub fn measure(fmu: &Fmu, steps: usize, reps: usize) -> Scaling {
         };
         wall_ns(threads, &cpus, steps, make, |m, n| m.cycles(n, |_| DT)) / steps as f64
     };
-    let control = |threads| wall_ns(threads, &cpus, steps, || 0x9e37_79b9_u64, spin) / steps as f64;
+    // The control runs as long as the FMU's run (exposed to the same hiccups): its rounds
+    // scaled by one round's time against one cycle's, both on one thread.
+    let fmu_ns = cycles(1);
+    let round_ns = wall_ns(1, &cpus, 100_000, || 0x9e37_79b9_u64, spin) / 1e5;
+    let rounds = ((steps as f64 * fmu_ns / round_ns) as usize).max(1000);
+    let control =
+        |threads| wall_ns(threads, &cpus, rounds, || 0x9e37_79b9_u64, spin) / steps as f64;
     let mut v: [Vec<f64>; 4] = Default::default();
     for _ in 0..reps {
         v[0].push(cycles(1));
