@@ -41,7 +41,7 @@ pub fn print(rows: &[Row], errors: Option<&StepErrors>) {
     println!("each steps an instance of its own through the full master cycle; speed-up = steps/s");
     println!("on two threads over steps/s on one (wall time, mins of the same run; each thread");
     println!("pinned to a CPU of its own). Control: a plain arithmetic loop that shares nothing,");
-    println!("as long as the FMU's run, timed the same way in the same repetitions: what the machine");
+    println!("as long as the FMU's run, timed alike in the same repetitions: what the machine");
     println!("gave two threads then (the FMU's speed-up is conclusive only where the control's is");
     println!(">= 1.8).\n");
     println!("| FMU | heap per instance (KiB) | instantiate + init (us, median) | 1 thread (ns/cycle) | 2 threads (ns/cycle, wall) | speed-up | control speed-up |");
