@@ -36,10 +36,10 @@ impl<B: OdeBinding> OdeSlave<B> {
         u: &[f64],
         r: &[f64],
     ) -> f64 {
-        let e = FLOW_STEP;
-        (self.along_flow(o, e, 0, x, u, r) - self.along_flow(o, -e, 0, x, u, r)) / (2.0 * e)
+        self.central_along_flow(o, FLOW_STEP, 0, x, u, r)
     }
 
+    /// d²y/dt²: the central difference of dy/dt along the flow.
     pub(super) fn flow_second_derivative(
         &self,
         o: OutputOf<B::Model>,
@@ -47,8 +47,21 @@ impl<B: OdeBinding> OdeSlave<B> {
         u: &[f64],
         r: &[f64],
     ) -> f64 {
-        let e = FLOW_STEP_2;
-        (self.along_flow(o, e, 1, x, u, r) - self.along_flow(o, -e, 1, x, u, r)) / (2.0 * e)
+        self.central_along_flow(o, FLOW_STEP_2, 1, x, u, r)
+    }
+
+    /// The central difference over ±`e` along the flow of `o` (`order` 0) or of its dy/dt
+    /// (`order` 1).
+    fn central_along_flow(
+        &self,
+        o: OutputOf<B::Model>,
+        e: f64,
+        order: u32,
+        x: &[f64],
+        u: &[f64],
+        r: &[f64],
+    ) -> f64 {
+        (self.along_flow(o, e, order, x, u, r) - self.along_flow(o, -e, order, x, u, r)) / (2.0 * e)
     }
 
     /// d y / d u_j (`slope` false) or d y / d r_j (`slope` true) by a central difference.
