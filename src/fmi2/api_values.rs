@@ -264,29 +264,28 @@ pub unsafe fn get_real<S: Slave>(
 #[inline(always)]
 fn get_real_lane<S: Slave>(inst: &Instance<S>, vrs: &[u32], out: &mut [f64]) -> Option<Status> {
     let description = S::description();
-    if let ([vr], [y]) = (vrs, &mut *out) {
-        // One variable, the commonest call: one table load for the checks.
-        let access = description.access(*vr)?;
-        let readable = access.computed && access.kind == Some(Kind::Real);
-        if !(readable && inst.phase.is_in(phase::READABLE)) {
-            return None;
-        }
-        let slave = inst.slave.as_ref()?;
-        let value = guard::contained(|| slave.evaluate(*vr, &inst.inputs()))??;
-        *y = value;
-        return value.is_finite().then_some(Status::Ok);
-    }
     let computed = |vr: &u32| {
         description
             .access(*vr)
             .is_some_and(|a| a.computed && a.kind == Some(Kind::Real))
     };
-    if !(inst.phase.is_in(phase::READABLE) && vrs.iter().all(computed)) {
+    if !inst.phase.is_in(phase::READABLE) {
         return None;
     }
     let slave = inst.slave.as_ref()?;
-    let inputs = inst.inputs();
-    let evaluated = guard::contained(|| slave.evaluate_into(vrs, &inputs, out))?;
+    if let ([vr], [y]) = (vrs, &mut *out) {
+        // One variable, the commonest call: its row found once (`Slave::evaluate`).
+        if !computed(vr) {
+            return None;
+        }
+        let value = guard::contained(|| slave.evaluate(*vr, &inst.inputs()))??;
+        *y = value;
+        return value.is_finite().then_some(Status::Ok);
+    }
+    if !vrs.iter().all(computed) {
+        return None;
+    }
+    let evaluated = guard::contained(|| slave.evaluate_into(vrs, &inst.inputs(), out))?;
     (evaluated && out.iter().all(|y| y.is_finite())).then_some(Status::Ok)
 }
 

@@ -146,18 +146,17 @@ const PACKED_ORDERS: u32 = 2;
 /// every step up to MAX_EXPONENT_NORM / MAX_RATE (~4800 s) has a computable exponential.
 const MAX_RATE: f64 = 1e12;
 
-/// out_k = row(vr_k) . z for one derivative order, z = [x; h; r] gathered once: the one
-/// evaluation path of every output, local and output derivative.
-struct Evaluate<'a, B: LinearBinding> {
+/// z = [x; h; r] of the slave's state and road lines, gathered by the kernel (its sizes
+/// constants for the models' sizes), then `work(z, width)`: the one evaluation path of every
+/// output, local and output derivative.
+struct OnZ<'a, B: LinearBinding, W> {
     slave: &'a LinearSlave<B>,
-    order: u32,
     inputs: &'a Inputs<'a>,
-    vrs: &'a [u32],
-    out: &'a mut [f64],
+    work: W,
 }
 
-impl<B: LinearBinding> Kernel for Evaluate<'_, B> {
-    type Output = bool;
+impl<B: LinearBinding, T, W: FnOnce(&[f64], usize) -> T> Kernel for OnZ<'_, B, W> {
+    type Output = T;
     #[inline(always)]
     fn state(&self) -> &[f64] {
         self.slave.x.as_slice()
@@ -171,45 +170,8 @@ impl<B: LinearBinding> Kernel for Evaluate<'_, B> {
         self.inputs.line_at(self.slave.road[j])
     }
     #[inline(always)]
-    fn body(self, z: &[f64], _states: usize, width: usize) -> bool {
-        for (vr, out) in self.vrs.iter().zip(self.out) {
-            match self.slave.row_of_width(*vr, self.order, width) {
-                Some(row) => *out = dot(row, z, width),
-                None if self.order == 0 => match self.slave.comfort_value(*vr, z, width) {
-                    Some(value) => *out = value,
-                    None => return false,
-                },
-                None => return false,
-            }
-        }
-        true
-    }
-}
-
-/// One output's row . z (the commonest read: one output), the sizes constant in the kernel.
-struct OneRow<'a, B: LinearBinding> {
-    slave: &'a LinearSlave<B>,
-    inputs: &'a Inputs<'a>,
-    row: &'a [f64],
-}
-
-impl<B: LinearBinding> Kernel for OneRow<'_, B> {
-    type Output = f64;
-    #[inline(always)]
-    fn state(&self) -> &[f64] {
-        self.slave.x.as_slice()
-    }
-    #[inline(always)]
-    fn inputs(&self) -> usize {
-        self.slave.road.len()
-    }
-    #[inline(always)]
-    fn road(&self, j: usize) -> (f64, f64) {
-        self.inputs.line_at(self.slave.road[j])
-    }
-    #[inline(always)]
-    fn body(self, z: &[f64], _states: usize, width: usize) -> f64 {
-        dot(self.row, z, width)
+    fn body(self, z: &[f64], _states: usize, width: usize) -> T {
+        (self.work)(z, width)
     }
 }
 
@@ -309,17 +271,32 @@ impl<B: LinearBinding> LinearSlave<B> {
         self.row_of_vr.get(vr as usize) == Some(&COMFORT_ROW)
     }
 
+    /// `work(z, width)` on z = [x; h; r] with the road lines of `inputs` ([`OnZ`]).
+    #[inline(always)]
+    fn on_z<T>(&self, inputs: &Inputs, work: impl FnOnce(&[f64], usize) -> T) -> T {
+        dispatch(OnZ {
+            slave: self,
+            inputs,
+            work,
+        })
+    }
+
     /// Outputs `vrs` (their `order`-th derivatives) into `out`; false if one is no output.
     #[inline(always)]
     fn evaluate_order(&self, order: u32, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {
-        let kernel = Evaluate {
-            slave: self,
-            order,
-            inputs,
-            vrs,
-            out,
-        };
-        dispatch(kernel)
+        self.on_z(inputs, |z, width| {
+            for (vr, out) in vrs.iter().zip(out) {
+                match self.row_of_width(*vr, order, width) {
+                    Some(row) => *out = dot(row, z, width),
+                    None if order == 0 => match self.comfort_value(*vr, z, width) {
+                        Some(value) => *out = value,
+                        None => return false,
+                    },
+                    None => return false,
+                }
+            }
+            true
+        })
     }
 
     /// Output rows over z (each output; the derivative orders come later, from
@@ -557,8 +534,8 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
         std::mem::take(&mut self.calculated).into_vec()
     }
 
-    /// One output: its row against x and the road lines directly (no z gathered), summed in
-    /// the order of z = [x; h; r] like `dot`, so the same bits as `evaluate_into`.
+    /// One output: its row found once, then the same dot product over z as `evaluate_into`'s
+    /// (so the same bits).
     #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
         let Some(row) = self.row(vr, 0) else {
@@ -567,12 +544,7 @@ impl<B: LinearBinding> Slave for LinearSlave<B> {
                 .evaluate_order(0, &[vr], inputs, &mut out)
                 .then_some(out[0]);
         };
-        // The same sum as `evaluate_order`'s, in the order of z = [x; h; r].
-        Some(dispatch(OneRow {
-            slave: self,
-            inputs,
-            row,
-        }))
+        Some(self.on_z(inputs, |z, width| dot(row, z, width)))
     }
 
     fn evaluate_into(&self, vrs: &[u32], inputs: &Inputs, out: &mut [f64]) -> bool {

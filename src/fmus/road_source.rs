@@ -299,7 +299,8 @@ impl<S: Slave, G: RoadGeometry> Slave for RoadSourced<S, G> {
 
     #[inline(always)]
     fn evaluate(&self, vr: u32, inputs: &Inputs) -> Option<f64> {
-        // (not through `with_road`: its closure, called in two places, is not inlined)
+        // (not through `with_road`: its closure, called in two places, is not inlined;
+        // measured: fmi2GetReal of QuarterCar2DOF 212 instructions this way, 230 through it)
         match &self.road {
             None => self.inner.evaluate(vr, inputs),
             Some(road) => road.patched(inputs, &road.current, |p| self.inner.evaluate(vr, p)),
